@@ -1,0 +1,226 @@
+// Parameter structs list their fields once, in a `visit` member; the same list
+// reads them from YAML (with validation and unknown-key detection) and writes
+// them as JSON (the configuration "as used", defaults filled in).
+//
+//   struct WindowParams {
+//     int window = 3;          // masks OR-ed, the current one included
+//     template <class V> void visit(V& v) {
+//       v("window", window, int_at_least(1));
+//     }
+//     // Optional: rules that tie several fields together.
+//     void validate(const Checker& c) const;
+//   };
+//
+// Field types: double, int, bool, std::string, std::uint64_t, std::vector of
+// those, nested structs with a `visit`, and std::vector of such structs.
+// A key absent from the YAML keeps the struct's default.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "lavender/config/document.h"
+#include "lavender/config/rules.h"
+
+namespace lavender::config {
+
+std::string describe(const YAML::Node& node);  // the value as a user wrote it
+template <class T>
+std::string describe(const T& value) {
+  std::ostringstream out;
+  if constexpr (std::is_same_v<T, std::string>) {
+    out << '"' << value << '"';
+  } else if constexpr (requires { value.begin(); value.end(); }) {
+    out << '[';
+    bool first = true;
+    for (const auto& x : value) out << (first ? "" : ", ") << x, first = false;
+    out << ']';
+  } else {
+    out << value;
+  }
+  return out.str();
+}
+
+// Raises an InputError "<origin>: <path>: <rule>, got <value>".
+[[noreturn]] void fail_at(const Document& doc, const std::string& path, const std::string& rule,
+                          const std::string& got);
+
+std::string join_path(const std::string& parent, const std::string& key);
+
+// Handed to a struct's `validate` to report a rule that ties fields together.
+class Checker {
+ public:
+  Checker(const Document& doc, std::string path) : doc_(doc), path_(std::move(path)) {}
+  template <class T>
+  [[noreturn]] void fail(const std::string& key, const std::string& rule, const T& got) const {
+    fail_at(doc_, join_path(path_, key), rule, describe(got));
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  const Document& doc_;
+  std::string path_;
+};
+
+template <class T>
+concept Visitable = requires(T& t) { &T::template visit<struct ProbeVisitor>; };
+
+template <class T>
+struct IsVector : std::false_type {};
+template <class T>
+struct IsVector<std::vector<T>> : std::true_type {
+  using Element = T;
+};
+
+// Reads visitable structs from a Document; records every key path it asked
+// for so that `finish()` can reject the keys nobody asked for.
+class Reader {
+ public:
+  explicit Reader(const Document& doc);
+
+  template <Visitable T>
+  void read_root(T& value) {
+    read_struct(doc_.root, "", value);
+  }
+  // Reads the struct at a key path (e.g. "controller") of the document.
+  template <Visitable T>
+  void read_at(const std::string& key, T& value) {
+    mark(key);
+    YAML::Node node = find(doc_.root, key);
+    if (node.IsDefined() && !node.IsNull()) convert(node, key, value);
+  }
+  // Throws for the first key in the document that no visit asked for.
+  void finish() const;
+
+  template <class T>
+  void operator()(const char* key, T& value) {
+    field(key, value, static_cast<const Rule<T>*>(nullptr));
+  }
+  template <class T, class R>
+  void operator()(const char* key, T& value, const Rule<R>& rule) {
+    field(key, value, &rule);
+  }
+
+ private:
+  template <class T, class R>
+  void field(const char* key, T& value, const Rule<R>* rule) {
+    const std::string path = join_path(path_, key);
+    mark(path);
+    YAML::Node child = node_[key];
+    if (!child.IsDefined() || child.IsNull()) return;
+    convert(child, path, value);
+    if (rule != nullptr && rule->holds && !rule->holds(value)) {
+      fail_at(doc_, path, rule->text, describe(child));
+    }
+  }
+
+  template <class T>
+  void read_struct(const YAML::Node& node, const std::string& path, T& value) {
+    if (!node.IsMap()) fail_at(doc_, path.empty() ? "(top level)" : path, "must be a map", describe(node));
+    const YAML::Node saved_node = node_;
+    const std::string saved_path = path_;
+    node_ = node;
+    path_ = path;
+    value.visit(*this);
+    node_ = saved_node;
+    path_ = saved_path;
+    if constexpr (requires { value.validate(std::declval<const Checker&>()); }) {
+      value.validate(Checker(doc_, path));
+    }
+  }
+
+  template <class T>
+  void convert(const YAML::Node& node, const std::string& path, T& value) {
+    if constexpr (Visitable<T>) {
+      read_struct(node, path, value);
+    } else if constexpr (IsVector<T>::value) {
+      if (!node.IsSequence()) fail_at(doc_, path, "must be a list", describe(node));
+      T result(node.size());
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const std::string item = path + "[" + std::to_string(i) + "]";
+        mark(item);
+        convert(node[i], item, result[i]);
+      }
+      value = std::move(result);
+    } else {
+      convert_scalar(node, path, value);
+    }
+  }
+
+  void convert_scalar(const YAML::Node& node, const std::string& path, double& value);
+  void convert_scalar(const YAML::Node& node, const std::string& path, int& value);
+  void convert_scalar(const YAML::Node& node, const std::string& path, std::uint64_t& value);
+  void convert_scalar(const YAML::Node& node, const std::string& path, bool& value);
+  void convert_scalar(const YAML::Node& node, const std::string& path, std::string& value);
+
+  void mark(const std::string& path) { used_->insert(path); }
+
+  const Document& doc_;
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<std::set<std::string>> used_;
+};
+
+// Writes visitable structs as JSON objects.
+class JsonWriter {
+ public:
+  template <Visitable T>
+  static nlohmann::json write(const T& value) {
+    JsonWriter writer;
+    const_cast<T&>(value).visit(writer);  // visit only reads the fields here
+    return writer.out_;
+  }
+
+  template <class T>
+  void operator()(const char* key, T& value) {
+    out_[key] = to_json(value);
+  }
+  template <class T, class R>
+  void operator()(const char* key, T& value, const Rule<R>&) {
+    out_[key] = to_json(value);
+  }
+
+ private:
+  template <class T>
+  static nlohmann::json to_json(const T& value) {
+    if constexpr (Visitable<T>) {
+      return write(value);
+    } else if constexpr (IsVector<T>::value) {
+      nlohmann::json array = nlohmann::json::array();
+      for (const auto& x : value) array.push_back(to_json(x));
+      return array;
+    } else {
+      return value;
+    }
+  }
+  nlohmann::json out_ = nlohmann::json::object();
+};
+
+// Reads a whole document into `value` and rejects unknown keys.
+template <Visitable T>
+T read_document(const Document& doc) {
+  T value;
+  Reader reader(doc);
+  reader.read_root(value);
+  reader.finish();
+  return value;
+}
+
+template <Visitable T>
+nlohmann::json to_json(const T& value) {
+  return JsonWriter::write(value);
+}
+
+// The document as given, as JSON (for "configuration as given" records).
+nlohmann::json yaml_to_json(const YAML::Node& node);
+
+}  // namespace lavender::config

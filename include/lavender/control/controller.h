@@ -1,0 +1,42 @@
+// The paper's histogram controller with its memory: the window of recent
+// filtered masks. One object per run; step() once per camera frame.
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "lavender/control/histogram.h"
+#include "lavender/control/params.h"
+
+namespace lavender::control {
+
+// What the controller decided on one frame, and why.
+struct Decision {
+  std::optional<Run> cluster;  // the chosen run, nullopt when no gap was found
+  bool end_of_row = false;
+  std::optional<double> d_px;  // offset of the chosen run, when there is one
+  Velocity command;            // (0, 0) on no gap and on end of row
+  std::vector<int> histogram;  // step 4's output, for pictures and logs
+  cv::Mat depth_cut;           // step 3's output (0/1, CV_8U), for pictures
+};
+
+class RowController {
+ public:
+  explicit RowController(const ControllerParams& params);
+
+  // One frame: `mask` CV_8U (nonzero = crop), `depth_m` CV_32F metres, same size.
+  // Throws std::invalid_argument if the sizes or types do not match.
+  Decision step(const cv::Mat& mask, const cv::Mat& depth_m);
+
+  void reset() { window_.clear(); }
+  const ControllerParams& params() const { return params_; }
+
+ private:
+  ControllerParams params_;
+  std::deque<cv::Mat> window_;  // filtered masks, newest at the back
+};
+
+}  // namespace lavender::control

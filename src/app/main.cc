@@ -1,0 +1,58 @@
+// lavender: the command-line program. Dispatches to a subcommand and turns
+// errors into exit statuses (2 for bad input, 1 for anything else).
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "lavender/common/error.h"
+
+namespace lavender::app {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"replay", "run segmentation and the controller on recorded frames", cmd_replay},
+  };
+  return table;
+}
+
+namespace {
+
+void print_usage(std::ostream& out) {
+  out << "usage: lavender COMMAND [arguments] [options]\n\ncommands:\n";
+  for (const auto& c : commands()) out << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary << "\n";
+  out << "\n'lavender COMMAND --help' describes one command.\n";
+}
+
+}  // namespace
+}  // namespace lavender::app
+
+int main(int argc, char** argv) {
+  using namespace lavender;
+  if (argc < 2) {
+    app::print_usage(std::cerr);
+    return kExitBadInput;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    app::print_usage(std::cout);
+    return kExitOk;
+  }
+  if (name == "--version") {
+    std::cout << "lavender " << LAVENDER_VERSION << "\n";
+    return kExitOk;
+  }
+  try {
+    for (const auto& c : app::commands()) {
+      if (name == c.name) return c.run(app::Argv(argv + 2, argv + argc));
+    }
+    std::cerr << "lavender: unknown command '" << name << "'\n";
+    app::print_usage(std::cerr);
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "lavender: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "lavender: internal error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,1 @@
+lavender_module(common SOURCES rng.cc)

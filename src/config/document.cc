@@ -1,0 +1,112 @@
+#include "lavender/config/document.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "lavender/common/error.h"
+
+namespace lavender::config {
+namespace {
+
+std::vector<std::string> split_path(const std::string& key_path) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(key_path);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+Document parse(const std::string& text, const std::string& source) {
+  Document doc;
+  doc.source = source;
+  try {
+    doc.root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": not valid YAML: " + e.what());
+  }
+  if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+  if (!doc.root.IsMap()) throw InputError(source + ": the top level must be a map of keys");
+  return doc;
+}
+
+}  // namespace
+
+std::string Document::origin_of(const std::string& key_path) const {
+  // A path is overridden when it, or a map above it, was set with --set.
+  for (std::string p = key_path;;) {
+    if (overridden.count(p) != 0) return "--set";
+    const auto cut = p.find_last_of(".[");
+    if (cut == std::string::npos) return source;
+    p.resize(cut);
+  }
+}
+
+Document load_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw InputError(file.string() + ": cannot be read (" +
+                     (std::filesystem::exists(file) ? "permission or type" : "no such file") + ")");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), file.string());
+}
+
+Document from_string(const std::string& text, const std::string& source) { return parse(text, source); }
+
+YAML::Node find(const YAML::Node& root, const std::string& key_path) {
+  // yaml-cpp nodes are handles: assigning one to another would alias them,
+  // so each level is kept in its own element.
+  std::vector<YAML::Node> chain{root};
+  for (const auto& part : split_path(key_path)) {
+    const YAML::Node& current = chain.back();
+    if (!current.IsMap() || !current[part]) return YAML::Node(YAML::NodeType::Undefined);
+    chain.push_back(current[part]);
+  }
+  return chain.back();
+}
+
+void apply_override(Document& doc, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set " + assignment + ": must have the form key.path=value");
+  }
+  const std::string key_path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  const auto parts = split_path(key_path);
+  for (const auto& part : parts) {
+    if (part.empty()) throw InputError("--set " + assignment + ": empty key in the key path");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + key_path + ": value is not valid YAML: " + e.what());
+  }
+  // Walk down, creating maps where the path does not exist yet. yaml-cpp
+  // nodes are reference handles, so keep each level in its own variable.
+  std::vector<YAML::Node> chain{doc.root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node parent = chain.back();
+    YAML::Node child = parent[parts[i]];
+    if (!child.IsDefined() || child.IsNull() || !child.IsMap()) {
+      if (child.IsDefined() && !child.IsNull()) {
+        std::string prefix;
+        for (std::size_t k = 0; k <= i; ++k) prefix += (k ? "." : "") + parts[k];
+        throw InputError("--set " + key_path + ": " + prefix + " is not a map of keys");
+      }
+      parent[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      child = parent[parts[i]];
+    }
+    chain.push_back(child);
+  }
+  YAML::Node parent = chain.back();
+  parent[parts.back()] = value;
+  doc.overridden.insert(key_path);
+}
+
+void apply_overrides(Document& doc, const std::vector<std::string>& assignments) {
+  for (const auto& a : assignments) apply_override(doc, a);
+}
+
+}  // namespace lavender::config

@@ -1,0 +1,3 @@
+lavender_module(control
+  SOURCES histogram.cc controller.cc
+  DEPS lavender_config opencv_core)

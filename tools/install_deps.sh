@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Installs every build and run dependency from Debian's packages (Debian 12).
+# Idempotent: packages already present are left alone; nothing is downloaded
+# outside the package manager. Uses sudo when not run as root.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libbullet-dev                      # physics
+  libassimp-dev                      # meshes
+  liburdfdom-dev                     # robot description
+  libegl-dev libgl-dev libepoxy-dev  # EGL + OpenGL headers and loader
+  libegl-mesa0 libgl1-mesa-dri       # Mesa's EGL and llvmpipe (no GPU needed)
+  libopencv-dev                      # images
+  libeigen3-dev                      # geometry
+  libtorch-dev                       # segmentation network
+  libopenblas-dev                    # fast BLAS for libtorch (see below)
+  libyaml-cpp-dev                    # configuration
+  nlohmann-json3-dev                 # JSON output
+  libgtest-dev libgmock-dev          # tests
+  libbenchmark-dev                   # benchmarks
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "install_deps: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "install_deps: all ${#packages[@]} packages present"
+fi
+
+# libtorch is several times slower on the reference BLAS than on OpenBLAS:
+# make OpenBLAS the system BLAS and LAPACK.
+for alt in libblas.so.3 liblapack.so.3; do
+  target=$(update-alternatives --list "${alt}-x86_64-linux-gnu" 2>/dev/null | grep -m1 openblas || true)
+  if [ -n "$target" ]; then
+    $SUDO update-alternatives --quiet --set "${alt}-x86_64-linux-gnu" "$target"
+  fi
+done
+echo "install_deps: BLAS in use: $(readlink -f /usr/lib/x86_64-linux-gnu/libblas.so.3)"
