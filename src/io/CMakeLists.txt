@@ -1,0 +1,3 @@
+lavender_module(io
+  SOURCES files.cc images.cc
+  DEPS lavender_common opencv_core opencv_imgproc opencv_imgcodecs)
