@@ -29,7 +29,7 @@ if(LAVENDER_BUILD_BENCHMARKS)
 endif()
 
 # One library per module; the order follows the dependencies.
-set(LAVENDER_MODULES common config geometry io control perception mesh field render physics sim)
+set(LAVENDER_MODULES common config geometry io control perception nn replay mesh field render physics sim)
 foreach(module IN LISTS LAVENDER_MODULES)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

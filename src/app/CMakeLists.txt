@@ -1,3 +1,3 @@
-add_executable(lavender main.cc args.cc cmd_replay.cc)
-target_link_libraries(lavender PRIVATE lavender_control)
+add_executable(lavender main.cc args.cc segmenters.cc cmd_replay.cc)
+target_link_libraries(lavender PRIVATE lavender_control lavender_perception lavender_replay lavender_io)
 target_compile_definitions(lavender PRIVATE LAVENDER_VERSION="${PROJECT_VERSION}")

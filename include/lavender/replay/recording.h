@@ -1,0 +1,35 @@
+// A folder of recorded frames: NNNNNN_rgb.png, NNNNNN_depth.png (16-bit mm,
+// 0 = no reading) and NNNNNN_mask.png (8-bit, nonzero = crop), taken in index
+// order. Other files in the folder are ignored.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "lavender/perception/segmenter.h"
+
+namespace lavender::replay {
+
+struct FrameFiles {
+  long long index = 0;
+  std::optional<std::filesystem::path> rgb, depth, mask;
+};
+
+struct RecordingNeeds {
+  bool rgb = false;   // the colour and nn segmenters read RGB
+  bool mask = false;  // the mask segmenter reads recorded masks
+};
+
+// Lists the frames of a folder in index order. Throws InputError when the
+// folder is missing, holds no frames, or a frame lacks a file it needs (the
+// message names the missing file).
+std::vector<FrameFiles> scan_recording(const std::filesystem::path& dir, const RecordingNeeds& needs);
+
+// Reads one frame and resizes it to width x height (area averaging for RGB,
+// nearest neighbour for depth and masks, so no value is invented). Throws
+// InputError naming the file when an image is unreadable, a depth PNG is not
+// 16-bit, or the images of one frame differ in size.
+perception::Frame load_frame(const FrameFiles& files, const RecordingNeeds& needs, int width, int height);
+
+}  // namespace lavender::replay

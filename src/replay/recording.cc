@@ -1,0 +1,86 @@
+#include "lavender/replay/recording.h"
+
+#include <map>
+#include <regex>
+
+#include <opencv2/imgproc.hpp>
+
+#include "lavender/common/error.h"
+#include "lavender/io/images.h"
+
+namespace lavender::replay {
+namespace fs = std::filesystem;
+
+std::vector<FrameFiles> scan_recording(const fs::path& dir, const RecordingNeeds& needs) {
+  if (!fs::exists(dir)) throw InputError(dir.string() + ": no such folder");
+  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a folder");
+  static const std::regex kName(R"(^(\d{6,})_(rgb|depth|mask)\.png$)");
+  std::map<long long, FrameFiles> frames;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    std::smatch m;
+    if (!std::regex_match(name, m, kName)) continue;
+    const long long index = std::stoll(m[1].str());
+    FrameFiles& f = frames[index];
+    f.index = index;
+    const std::string kind = m[2].str();
+    (kind == "rgb" ? f.rgb : kind == "depth" ? f.depth : f.mask) = entry.path();
+  }
+  if (frames.empty()) {
+    throw InputError(dir.string() + ": no frames (expected files named NNNNNN_rgb.png, NNNNNN_depth.png" +
+                     std::string(needs.mask ? ", NNNNNN_mask.png" : "") + ")");
+  }
+  std::vector<FrameFiles> out;
+  for (auto& [index, f] : frames) {
+    char stem[32];
+    std::snprintf(stem, sizeof stem, "%06lld", index);
+    const auto missing = [&](const char* kind) {
+      return InputError((dir / (std::string(stem) + "_" + kind + ".png")).string() +
+                        ": missing (frame " + stem + " has other files but not this one)");
+    };
+    if (!f.depth) throw missing("depth");
+    if (needs.rgb && !f.rgb) throw missing("rgb");
+    if (needs.mask && !f.mask) throw missing("mask");
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+namespace {
+
+cv::Mat resized(const cv::Mat& img, int width, int height, int interpolation) {
+  if (img.cols == width && img.rows == height) return img;
+  cv::Mat out;
+  cv::resize(img, out, {width, height}, 0, 0, interpolation);
+  return out;
+}
+
+}  // namespace
+
+perception::Frame load_frame(const FrameFiles& files, const RecordingNeeds& needs, int width, int height) {
+  perception::Frame frame;
+  const cv::Mat depth = io::read_depth_mm_png(*files.depth);
+  const auto same_size = [&](const cv::Mat& img, const fs::path& file) {
+    if (img.size() != depth.size()) {
+      throw InputError(file.string() + ": is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                       " but its depth image " + files.depth->filename().string() + " is " +
+                       std::to_string(depth.cols) + "x" + std::to_string(depth.rows));
+    }
+  };
+  if (needs.rgb || files.rgb) {
+    if (files.rgb) {
+      const cv::Mat rgb = io::read_rgb(*files.rgb);
+      same_size(rgb, *files.rgb);
+      frame.rgb = resized(rgb, width, height, cv::INTER_AREA);
+    }
+  }
+  if (needs.mask) {
+    const cv::Mat mask = io::read_mask(*files.mask);
+    same_size(mask, *files.mask);
+    frame.mask = resized(mask, width, height, cv::INTER_NEAREST);
+  }
+  frame.depth_m = resized(depth, width, height, cv::INTER_NEAREST);
+  return frame;
+}
+
+}  // namespace lavender::replay
