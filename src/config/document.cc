@@ -96,7 +96,7 @@ void apply_override(Document& doc, const std::string& assignment) {
         throw InputError("--set " + key_path + ": " + prefix + " is not a map of keys");
       }
       parent[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      child = parent[parts[i]];
+      child.reset(parent[parts[i]]);
     }
     chain.push_back(child);
   }

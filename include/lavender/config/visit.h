@@ -115,7 +115,8 @@ class Reader {
   void field(const char* key, T& value, const Rule<R>* rule) {
     const std::string path = join_path(path_, key);
     mark(path);
-    YAML::Node child = node_[key];
+    const YAML::Node& node = node_;  // const: a lookup must not insert the key
+    const YAML::Node child = node[key];
     if (!child.IsDefined() || child.IsNull()) return;
     convert(child, path, value);
     if (rule != nullptr && rule->holds && !rule->holds(value)) {
@@ -126,12 +127,15 @@ class Reader {
   template <class T>
   void read_struct(const YAML::Node& node, const std::string& path, T& value) {
     if (!node.IsMap()) fail_at(doc_, path.empty() ? "(top level)" : path, "must be a map", describe(node));
-    const YAML::Node saved_node = node_;
+    // YAML::Node's operator= writes through to the node it refers to;
+    // reset() rebinds the handle, which is what is meant here.
+    YAML::Node saved_node;
+    saved_node.reset(node_);
     const std::string saved_path = path_;
-    node_ = node;
+    node_.reset(node);
     path_ = path;
     value.visit(*this);
-    node_ = saved_node;
+    node_.reset(saved_node);
     path_ = saved_path;
     if constexpr (requires { value.validate(std::declval<const Checker&>()); }) {
       value.validate(Checker(doc_, path));
