@@ -1,1 +1,3 @@
 
+lavender_benchmark(physics_step_benchmark SOURCES physics_step_benchmark.cc DEPS lavender_physics)
+lavender_benchmark(control_benchmark SOURCES control_benchmark.cc DEPS lavender_control lavender_common)

@@ -38,13 +38,16 @@ cv::Mat accumulate(const std::vector<cv::Mat>& masks) {
 cv::Mat depth_cut(const cv::Mat& accumulated, const cv::Mat& depth_m, double threshold_m) {
   CV_Assert(accumulated.type() == CV_8UC1 && depth_m.type() == CV_32FC1);
   CV_Assert(accumulated.size() == depth_m.size());
+  // Compared in float, the depth image's own precision: a threshold written
+  // as 0.8 then keeps a pixel that reads 800 mm, as it should.
+  const float threshold = static_cast<float>(threshold_m);
   cv::Mat out(accumulated.size(), CV_8UC1);
   for (int i = 0; i < out.rows; ++i) {
     const auto* c = accumulated.ptr<std::uint8_t>(i);
     const auto* d = depth_m.ptr<float>(i);
     auto* o = out.ptr<std::uint8_t>(i);
     for (int j = 0; j < out.cols; ++j) {
-      o[j] = (c[j] != 0 && d[j] > 0.0f && static_cast<double>(d[j]) <= threshold_m) ? 1 : 0;
+      o[j] = (c[j] != 0 && d[j] > 0.0f && d[j] <= threshold) ? 1 : 0;
     }
   }
   return out;

@@ -46,8 +46,14 @@ cv::Mat read_depth_mm_png(const fs::path& file) {
   if (img.type() != CV_16UC1) {
     throw InputError(file.string() + ": depth must be a single-channel 16-bit PNG in millimetres");
   }
-  cv::Mat metres;
-  img.convertTo(metres, CV_32F, 0.001);
+  // mm / 1000 rounded once to the nearest float (convertTo's float
+  // multiplication by 0.001 can land one ulp off).
+  cv::Mat metres(img.size(), CV_32FC1);
+  for (int i = 0; i < img.rows; ++i) {
+    const auto* mm = img.ptr<std::uint16_t>(i);
+    auto* m = metres.ptr<float>(i);
+    for (int j = 0; j < img.cols; ++j) m[j] = static_cast<float>(mm[j] / 1000.0);
+  }
   return metres;
 }
 

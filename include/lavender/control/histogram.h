@@ -17,7 +17,8 @@ cv::Mat filter_columns(const cv::Mat& mask, double background_ratio);
 // Step 2: OR of the given masks (all the same size, at least one).
 cv::Mat accumulate(const std::vector<cv::Mat>& masks);
 
-// Step 3: 1 where the accumulated mask is set and 0 < depth <= threshold.
+// Step 3: 1 where the accumulated mask is set and 0 < depth <= threshold
+// (compared in float, the precision of the depth image).
 cv::Mat depth_cut(const cv::Mat& accumulated, const cv::Mat& depth_m, double threshold_m);
 
 // Step 4: the number of set pixels in each column.
