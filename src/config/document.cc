@@ -34,7 +34,7 @@ Document parse(const std::string& text, const std::string& source) {
 std::string Document::origin_of(const std::string& key_path) const {
   // A path is overridden when it, or a map above it, was set with --set.
   for (std::string p = key_path;;) {
-    if (overridden.count(p) != 0) return "--set";
+    if (const auto it = overridden.find(p); it != overridden.end()) return it->second;
     const auto cut = p.find_last_of(".[");
     if (cut == std::string::npos) return source;
     p.resize(cut);
@@ -66,22 +66,22 @@ YAML::Node find(const YAML::Node& root, const std::string& key_path) {
   return chain.back();
 }
 
-void apply_override(Document& doc, const std::string& assignment) {
+void apply_override(Document& doc, const std::string& assignment, const std::string& origin) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set " + assignment + ": must have the form key.path=value");
+    throw InputError(origin + " " + assignment + ": must have the form key.path=value");
   }
   const std::string key_path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   const auto parts = split_path(key_path);
   for (const auto& part : parts) {
-    if (part.empty()) throw InputError("--set " + assignment + ": empty key in the key path");
+    if (part.empty()) throw InputError(origin + " " + assignment + ": empty key in the key path");
   }
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + key_path + ": value is not valid YAML: " + e.what());
+    throw InputError(origin + " " + key_path + ": value is not valid YAML: " + e.what());
   }
   // Walk down, creating maps where the path does not exist yet. yaml-cpp
   // nodes are reference handles, so keep each level in its own variable.
@@ -93,7 +93,7 @@ void apply_override(Document& doc, const std::string& assignment) {
       if (child.IsDefined() && !child.IsNull()) {
         std::string prefix;
         for (std::size_t k = 0; k <= i; ++k) prefix += (k ? "." : "") + parts[k];
-        throw InputError("--set " + key_path + ": " + prefix + " is not a map of keys");
+        throw InputError(origin + " " + key_path + ": " + prefix + " is not a map of keys");
       }
       parent[parts[i]] = YAML::Node(YAML::NodeType::Map);
       child.reset(parent[parts[i]]);
@@ -102,7 +102,11 @@ void apply_override(Document& doc, const std::string& assignment) {
   }
   YAML::Node parent = chain.back();
   parent[parts.back()] = value;
-  doc.overridden.insert(key_path);
+  // A later override replaces everything below its path.
+  for (auto it = doc.overridden.lower_bound(key_path + "."); it != doc.overridden.end() && it->first.rfind(key_path + ".", 0) == 0;) {
+    it = doc.overridden.erase(it);
+  }
+  doc.overridden[key_path] = origin;
 }
 
 void apply_overrides(Document& doc, const std::vector<std::string>& assignments) {

@@ -7,7 +7,7 @@
 #pragma once
 
 #include <filesystem>
-#include <set>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,9 +18,11 @@ namespace lavender::config {
 struct Document {
   YAML::Node root;                   // always a map after loading
   std::string source;                // file name, or a label for in-memory text
-  std::set<std::string> overridden;  // key paths that came from --set
+  // Key paths set by overrides, and the origin to name for each (`--set`,
+  // or where in a scenario the override was written).
+  std::map<std::string, std::string> overridden;
 
-  // The name to put before a key path in a message: the file, or `--set`.
+  // The name to put before a key path in a message: the file, or the override's origin.
   std::string origin_of(const std::string& key_path) const;
 };
 
@@ -33,7 +35,7 @@ Document from_string(const std::string& text, const std::string& source);
 
 // Applies one "key.path=value" assignment; the value is parsed as YAML, so
 // `--set a.b=[1,2]` gives a list. Throws InputError on a malformed assignment.
-void apply_override(Document& doc, const std::string& assignment);
+void apply_override(Document& doc, const std::string& assignment, const std::string& origin = "--set");
 void apply_overrides(Document& doc, const std::vector<std::string>& assignments);
 
 // Returns the node at a dotted key path, or an undefined node.
