@@ -1,0 +1,37 @@
+// One 240 Hz physics step of the Husky driving along a corridor of the
+// largest field: 22 rows x 35 m, a plant every 0.4 m (1,936 woody cores),
+// undulating heightfield at 0.1 m. Built by hand until the field generator
+// ships worlds/tuscania_a.yaml.
+#include <benchmark/benchmark.h>
+
+#include "../tests/physics/hand_field.h"
+#include "lavender/physics/world.h"
+
+namespace lavender::physics {
+namespace {
+
+void BM_PhysicsStep(benchmark::State& state) {
+  field::Field field = testing::hand_rows(22, 35, 1.6, 0.4, state.range(0) == 1 ? 0.03 : 0);
+  if (state.range(0) == 2) field.terrain = {};  // the plane z = 0
+  const RobotModel robot = load_urdf(LAVENDER_SOURCE_DIR "/assets/husky/husky.urdf");
+  PhysicsWorld world(field, robot, {}, {});
+  world.set_robot_pose({0.5, 10 * 1.6 + 0.8, 0});
+  world.set_command({1.0, 0.0});
+  int ticks = 0;
+  for (auto _ : state) {
+    world.step();
+    // Back to the row start before the corridor ends (set_robot_pose is not timed).
+    if (++ticks == 240 * 30) {
+      state.PauseTiming();
+      world.set_robot_pose({0.5, 10 * 1.6 + 0.8, 0});
+      world.set_command({1.0, 0.0});
+      ticks = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.counters["plants"] = static_cast<double>(field.plants.size());
+}
+BENCHMARK(BM_PhysicsStep)->Arg(0)->Arg(1)->Arg(2)->ArgName("terrain")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace lavender::physics

@@ -1,0 +1,107 @@
+// The per-run physics: a Bullet world holding the field's terrain, the plants'
+// woody cores and one robot built from its URDF model, stepped at a fixed rate.
+//
+// Immutable inputs (the Field, the RobotModel) are shared by reference and
+// must outlive the world; everything mutable (Bullet bodies, contacts, the
+// rate-limited command, the tick) belongs to one PhysicsWorld, one per run.
+// Stepping is single-threaded and deterministic: the same inputs and commands
+// give bit-identical states. A PhysicsWorld is not thread-safe; different
+// worlds may step on different threads.
+//
+// Each tick reads: set_command(...) -> step() -> robot_state(), events().
+//
+// Collisions and brushes:
+// - A plant's woody core (a static cylinder of core_radius_m and height_m) is
+//   solid: a contact within 1 mm with any robot collision shape is a
+//   collision event (DESIGN.md: a run failure). Weeds have a core only when
+//   their Instance is `blocking`.
+// - A canopy (plant or weed, canopy_radius_m) is not in Bullet at all: a brush
+//   is counted when the circle starts to overlap the robot's footprint (the
+//   planar bounds of its collision shapes). This 2-D test costs a grid lookup
+//   a tick where ~2,000 ghost objects would cost broadphase pairs.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "lavender/field/field.h"
+#include "lavender/geometry/pose.h"
+#include "lavender/physics/params.h"
+#include "lavender/physics/skid_steer.h"
+#include "lavender/physics/urdf_model.h"
+
+namespace lavender::physics {
+
+struct RobotState {
+  std::int64_t tick = 0;                          // physics steps since construction
+  Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();  // the URDF root link (base_footprint)
+  geometry::Pose2 pose;                           // world_from_base projected on the ground plane
+  Eigen::Vector3d velocity_in_base = Eigen::Vector3d::Zero();       // of the base origin, m/s, base axes
+  Eigen::Vector3d angular_velocity_in_base = Eigen::Vector3d::Zero();  // rad/s, base axes
+  double yaw_rate_radps = 0;                      // about world z
+  DriveCommand command_applied;                   // after the speed and acceleration limits
+  bool finite = true;                             // false once the simulation has diverged (NaN/inf)
+};
+
+struct CoreContact {
+  field::InstanceKind kind = field::InstanceKind::kLavender;
+  int index = 0;                                  // into Field::plants (kLavender) or Field::weeds (kWeed)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();// world, on the core
+  bool operator==(const CoreContact&) const = default;
+};
+
+// What the last step() found.
+struct StepEvents {
+  std::vector<CoreContact> collisions;  // cores in contact after this step, ordered by (kind, index)
+  int new_brushes = 0;                  // canopies that started to overlap the robot this step
+  int canopies_touching = 0;            // canopies overlapping the robot now
+};
+
+class PhysicsWorld {
+ public:
+  // Throws InputError when the field's terrain or the params cannot be used.
+  PhysicsWorld(const field::Field& field, const RobotModel& robot, const PhysicsParams& physics,
+               const RobotParams& robot_params);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // Puts the robot at rest, level, with its wheels 1 mm above the terrain
+  // under the given planar pose, and clears the command and contacts. Let it
+  // settle for a few ticks before measuring.
+  void set_robot_pose(const geometry::Pose2& pose);
+  // The target command; speed and acceleration limits apply inside step().
+  void set_command(const DriveCommand& command);
+  // One tick of 1 / rate_hz seconds.
+  void step();
+
+  const RobotState& robot_state() const { return state_; }
+  const StepEvents& events() const { return events_; }
+  std::int64_t total_brushes() const { return total_brushes_; }
+  double dt_s() const { return dt_; }
+  // World pose of any robot link (e.g. the camera), from the current state.
+  Eigen::Isometry3d world_from_link(int link) const;
+
+ private:
+  struct Bullet;  // Bullet objects, kept out of this header
+  void update_state();
+  void update_brushes();
+
+  const field::Field& field_;
+  const RobotModel& robot_;
+  PhysicsParams physics_;
+  RobotParams robot_params_;
+  double dt_ = 0;
+  std::unique_ptr<Bullet> bullet_;
+  DriveCommand target_;
+  RobotState state_;
+  StepEvents events_;
+  std::vector<std::int32_t> touching_;  // canopy ids overlapping now, sorted
+  std::int64_t total_brushes_ = 0;
+};
+
+}  // namespace lavender::physics
