@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs every test (CTest). Rendering tests use Mesa's llvmpipe
+# through EGL: no display and no GPU are needed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/install_deps.sh
+tools/build.sh
+cd build
+ctest --output-on-failure -j "${LAVENDER_TEST_JOBS:-2}" --timeout 900
