@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <string>
 
@@ -26,14 +27,16 @@ constexpr int kCoreGroup = 1 << 8;
 
 // btCollisionObject::getUserIndex() of each kind of object.
 constexpr int kTagOther = 0;
-constexpr int kTagPlantCore = 1;
-constexpr int kTagWeedCore = 2;
+constexpr int kTagCores = 1;
 
 // A core contact closer than this counts as touching; Bullet also keeps
 // speculative points a few centimetres apart.
 constexpr double kTouchDistance_m = 1e-3;
 // Wheels start this far above the terrain and drop onto it.
 constexpr double kDropHeight_m = 1e-3;
+// Core tiles: about a row's width across, a few plants along.
+constexpr double kCoreTileX_m = 3.0;
+constexpr double kCoreTileY_m = 1.0;
 // Canopy lookup grid.
 constexpr double kCanopyCell_m = 1.0;
 
@@ -131,8 +134,13 @@ struct PhysicsWorld::Bullet {
 
   std::unique_ptr<btCollisionShape> terrain_shape;
   std::unique_ptr<btCollisionObject> terrain;
+  struct CoreTile {
+    std::unique_ptr<btCompoundShape> compound;
+    std::unique_ptr<btCollisionObject> object;
+    std::vector<CoreContact> core_of_child;  // per compound child: which instance
+  };
   std::deque<btCylinderShapeZ> core_shapes;
-  std::deque<btCollisionObject> cores;
+  std::deque<CoreTile> core_tiles;
 
   std::vector<int> body_of_link;
   std::vector<Eigen::Isometry3d> anchor_from_link;
@@ -152,7 +160,7 @@ struct PhysicsWorld::Bullet {
   ~Bullet() {
     for (auto& h : hinges) world.removeConstraint(h.get());
     for (auto& b : bodies) world.removeRigidBody(b.body.get());
-    for (auto& c : cores) world.removeCollisionObject(&c);
+    for (auto& t : core_tiles) world.removeCollisionObject(t.object.get());
     if (terrain) world.removeCollisionObject(terrain.get());
   }
 };
@@ -208,28 +216,43 @@ PhysicsWorld::PhysicsWorld(const field::Field& field, const RobotModel& robot, c
   b.world.addCollisionObject(b.terrain.get(), kTerrainGroup, kRobotGroup);
   b.terrain->setActivationState(ISLAND_SLEEPING);
 
-  // Woody cores: solid, static, asleep, never re-bounded.
-  auto add_core = [&](const field::Instance& in, int tag, int index) {
+  // Woody cores: static compounds of cylinders, one per tile of the field.
+  // A separate object per core costs every step in Bullet's per-object loops
+  // (activation, AABBs, kinematic state) even asleep, and one compound for
+  // the whole field overlaps every robot part all the time; a tile's compound
+  // is only visited when the robot is near its cores.
+  std::map<std::pair<int, int>, std::vector<std::pair<const field::Instance*, CoreContact>>> tiles;
+  auto add_core = [&](const field::Instance& in, field::InstanceKind kind, int index) {
     if (!(in.core_radius_m > 0) || !(in.height_m > 0)) return;
-    btCylinderShapeZ& shape = b.core_shapes.emplace_back(
-        btVector3(btScalar(in.core_radius_m), btScalar(in.core_radius_m), btScalar(0.5 * in.height_m)));
-    shape.setMargin(btScalar(std::min(0.01, 0.5 * in.core_radius_m)));
-    btCollisionObject& core = b.cores.emplace_back();
-    core.setCollisionShape(&shape);
-    btTransform at;
-    at.setIdentity();
-    at.setOrigin(bt(Eigen::Vector3d(in.position + Eigen::Vector3d(0, 0, 0.5 * in.height_m))));
-    core.setWorldTransform(at);
-    core.setFriction(0.5);
-    core.setCollisionFlags(core.getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    core.setUserIndex(tag);
-    core.setUserIndex2(index);
-    b.world.addCollisionObject(&core, kCoreGroup, kRobotGroup);
-    core.setActivationState(ISLAND_SLEEPING);
+    const std::pair<int, int> key(int(std::floor(in.position.x() / kCoreTileX_m)),
+                                  int(std::floor(in.position.y() / kCoreTileY_m)));
+    tiles[key].push_back({&in, {kind, index, Eigen::Vector3d::Zero()}});
   };
-  for (std::size_t i = 0; i < field.plants.size(); ++i) add_core(field.plants[i], kTagPlantCore, int(i));
+  for (std::size_t i = 0; i < field.plants.size(); ++i) add_core(field.plants[i], field::InstanceKind::kLavender, int(i));
   for (std::size_t i = 0; i < field.weeds.size(); ++i) {
-    if (field.weeds[i].blocking) add_core(field.weeds[i], kTagWeedCore, int(i));
+    if (field.weeds[i].blocking) add_core(field.weeds[i], field::InstanceKind::kWeed, int(i));
+  }
+  for (const auto& [key, members] : tiles) {
+    Bullet::CoreTile& tile = b.core_tiles.emplace_back();
+    tile.compound = std::make_unique<btCompoundShape>(true, int(members.size()));
+    for (const auto& [in, contact] : members) {
+      btCylinderShapeZ& shape = b.core_shapes.emplace_back(
+          btVector3(btScalar(in->core_radius_m), btScalar(in->core_radius_m), btScalar(0.5 * in->height_m)));
+      shape.setMargin(btScalar(std::min(0.01, 0.5 * in->core_radius_m)));
+      btTransform at;
+      at.setIdentity();
+      at.setOrigin(bt(Eigen::Vector3d(in->position + Eigen::Vector3d(0, 0, 0.5 * in->height_m))));
+      tile.compound->addChildShape(at, &shape);
+      tile.core_of_child.push_back(contact);
+    }
+    tile.object = std::make_unique<btCollisionObject>();
+    tile.object->setCollisionShape(tile.compound.get());
+    tile.object->setFriction(0.5);
+    tile.object->setCollisionFlags(tile.object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    tile.object->setUserIndex(kTagCores);
+    tile.object->setUserIndex2(int(b.core_tiles.size() - 1));
+    b.world.addCollisionObject(tile.object.get(), kCoreGroup, kRobotGroup);
+    tile.object->setActivationState(ISLAND_SLEEPING);
   }
 
   // Canopy grid.
@@ -439,16 +462,16 @@ void PhysicsWorld::step() {
     const btPersistentManifold* m = b.dispatcher.getManifoldByIndexInternal(i);
     const btCollisionObject* o0 = m->getBody0();
     const btCollisionObject* o1 = m->getBody1();
-    const bool core0 = o0->getUserIndex() == kTagPlantCore || o0->getUserIndex() == kTagWeedCore;
-    const bool core1 = o1->getUserIndex() == kTagPlantCore || o1->getUserIndex() == kTagWeedCore;
-    if (!core0 && !core1) continue;
-    const btCollisionObject* core = core0 ? o0 : o1;
+    const bool core0 = o0->getUserIndex() == kTagCores;
+    if (!core0 && o1->getUserIndex() != kTagCores) continue;
     for (int p = 0; p < m->getNumContacts(); ++p) {
       const btManifoldPoint& pt = m->getContactPoint(p);
       if (pt.getDistance() > btScalar(kTouchDistance_m)) continue;
-      events_.collisions.push_back(
-          {core->getUserIndex() == kTagPlantCore ? field::InstanceKind::kLavender : field::InstanceKind::kWeed,
-           core->getUserIndex2(), eig(core0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB())});
+      // The compound child index on the cores' side names the instance.
+      const auto& tile = b.core_tiles[(core0 ? o0 : o1)->getUserIndex2()];
+      CoreContact hit = tile.core_of_child[core0 ? pt.m_index0 : pt.m_index1];
+      hit.point = eig(core0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+      events_.collisions.push_back(hit);
       break;
     }
   }

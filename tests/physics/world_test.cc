@@ -120,8 +120,8 @@ TEST(PhysicsWorld, WheelSeparationMultiplierCompensatesTheSkid) {
 
 TEST(PhysicsWorld, CoreContactIsACollisionCanopyContactIsABrush) {
   field::Field f = flat_field();
-  f.plants.push_back(testing::hand_plant(3.0, 0.0));   // dead ahead
   f.plants.push_back(testing::hand_plant(1.5, 0.6));   // canopy reaches the robot's side, core does not
+  f.plants.push_back(testing::hand_plant(3.0, 0.0));   // dead ahead
   field::Instance weed = testing::hand_plant(1.0, -0.45);  // a soft weed brushed on the right
   weed.kind = field::InstanceKind::kWeed;
   weed.canopy_radius_m = 0.15;
@@ -139,7 +139,7 @@ TEST(PhysicsWorld, CoreContactIsACollisionCanopyContactIsABrush) {
   ASSERT_GE(first_collision_tick, 0) << "never touched the core ahead";
   ASSERT_EQ(w.events().collisions.size(), 1u);
   EXPECT_EQ(w.events().collisions[0].kind, field::InstanceKind::kLavender);
-  EXPECT_EQ(w.events().collisions[0].index, 0);
+  EXPECT_EQ(w.events().collisions[0].index, 1);
   // The chassis front (x = 0.495 from the base) meets the core (r = 0.08) at 3 m.
   EXPECT_NEAR(w.robot_state().pose.x, 3.0 - 0.08 - 0.495, 0.02);
   EXPECT_EQ(w.total_brushes(), 3);  // the weed, the side plant, and the canopy of the plant ahead
