@@ -5,3 +5,4 @@ lavender_benchmark(physics_step_benchmark SOURCES physics_step_benchmark.cc
 target_compile_definitions(physics_step_benchmark PRIVATE
   $<$<TARGET_EXISTS:lavender_field>:LAVENDER_HAVE_FIELD_GENERATOR>)
 lavender_benchmark(control_benchmark SOURCES control_benchmark.cc DEPS lavender_control lavender_common)
+lavender_benchmark(nn_benchmark SOURCES nn_benchmark.cc DEPS lavender_nn)

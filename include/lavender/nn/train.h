@@ -1,0 +1,91 @@
+// Training the segmentation network from a dataset folder (dataset.h), from
+// scratch: Adam, binary cross-entropy on the logits (plus optional Dice), the
+// paper's augmentations, a held-out validation split scored by IoU after
+// every epoch, and a checkpoint after every epoch that --resume continues
+// from. A run is a function of (data, params): the split, the shuffles, the
+// augmentations and the initial weights all draw from `seed`.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lavender/config/visit.h"
+#include "lavender/nn/augment.h"
+#include "lavender/nn/model.h"
+
+namespace lavender::nn {
+
+struct TrainParams {
+  ModelConfig model;
+  int epochs = 50;            // the paper's
+  double lr = 3e-4;           // Adam's learning rate (the paper's)
+  int batch = 16;             // images per step
+  std::uint64_t seed = 1;     // initial weights, split, shuffles, augmentations
+  double val_fraction = 0.1;  // share of frames held out for validation (at least one frame)
+  double dice_weight = 0.0;   // loss = BCE + dice_weight * (1 - soft Dice)
+  int input_size = 224;       // frames are resized to this square size
+  int threads = 2;            // torch intra-op threads
+  AugmentParams augment;
+
+  template <class V>
+  void visit(V& v) {
+    v("model", model);
+    v("epochs", epochs, config::int_at_least(1));
+    v("lr", lr, config::positive());
+    v("batch", batch, config::int_at_least(1));
+    v("seed", seed);
+    v("val_fraction", val_fraction, config::in_open_range(0, 1));
+    v("dice_weight", dice_weight, config::non_negative());
+    v("input_size", input_size, config::int_at_least(32));
+    v("threads", threads, config::int_at_least(1));
+    v("augment", augment);
+  }
+};
+
+// Reported after every step and at the end of every epoch.
+struct TrainProgress {
+  int epoch = 0;            // 1-based
+  int epochs = 0;
+  int step = 0;             // 1-based within the epoch
+  int steps = 0;            // steps per epoch
+  double loss = 0;          // this step's loss
+  double epoch_loss = 0;    // mean loss of the epoch so far
+  bool epoch_done = false;  // true once per epoch, after validation
+  double val_iou = 0;       // valid when epoch_done
+  double seconds = 0;       // wall time of the epoch so far (reporting only, never a decision)
+};
+using ProgressFn = std::function<void(const TrainProgress&)>;
+
+struct EpochRecord {
+  int epoch = 0;
+  double train_loss = 0;
+  double val_iou = 0;
+};
+
+struct TrainResult {
+  std::vector<EpochRecord> history;  // every epoch, resumed ones included
+  std::vector<double> step_losses;   // the steps run by this call
+  double best_val_iou = 0;
+  int best_epoch = 0;
+  int train_frames = 0, val_frames = 0;
+};
+
+struct TrainOptions {
+  // Continue from `<out_model>.ckpt` if it exists (its params must match).
+  bool resume = false;
+};
+
+// Trains and writes `out_model` (the weights of the epoch with the best
+// validation IoU), `<out_model>.ckpt` (the last epoch, with the optimizer's
+// state, for resuming) and `<out_model>.json` (params as used and the history).
+// Throws InputError for a bad dataset or a checkpoint that does not match.
+TrainResult train(const std::filesystem::path& data_dir, const std::filesystem::path& out_model,
+                  const TrainParams& params, const TrainOptions& options = {},
+                  const ProgressFn& progress = {});
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& out_model);
+
+}  // namespace lavender::nn

@@ -1,0 +1,7 @@
+# The segmentation network. Its own library so that torch's compile cost and
+# link weight stay out of every module that does not need it.
+find_package(Torch REQUIRED)
+lavender_module(nn
+  SOURCES model.cc train.cc dataset.cc augment.cc eval.cc nn_segmenter.cc
+  DEPS lavender_config lavender_io lavender_common opencv_core opencv_imgproc
+  PRIVATE_DEPS ${TORCH_LIBRARIES})

@@ -1,0 +1,111 @@
+// The torch side of the segmentation network (private to src/nn/; every file
+// including this pays torch's compile cost, so only model.cc and train.cc do).
+//
+// MobileNetV3 (Howard et al. 2019) with the LR-ASPP segmentation head, laid
+// out as torchvision's lraspp_mobilenet_v3_large: a dilated last stage
+// (output stride 16), the low-level branch taken at stride 8, a 128-channel
+// 1 x 1 branch gated by a global-pooled sigmoid, one logit per pixel.
+#pragma once
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "lavender/nn/model.h"
+
+namespace lavender::nn::detail {
+
+enum class Act { kNone, kRelu, kHardswish };
+
+// Convolution + batch norm + activation. After fuse(), one convolution with
+// the batch norm folded in (inference only; unfuse() before training again).
+class ConvBnImpl : public torch::nn::Module {
+ public:
+  ConvBnImpl(int in, int out, int kernel, int stride, int dilation, int groups, Act act);
+  torch::Tensor forward(const torch::Tensor& x);
+  void fuse();
+  void unfuse();
+
+ private:
+  torch::nn::Conv2d conv_{nullptr};
+  torch::nn::BatchNorm2d bn_{nullptr};
+  Act act_;
+  int stride_, padding_, dilation_, groups_;
+  bool fused_ = false;
+  torch::Tensor fused_weight_, fused_bias_;  // not registered: never saved
+};
+TORCH_MODULE(ConvBn);
+
+class SqueezeExciteImpl : public torch::nn::Module {
+ public:
+  SqueezeExciteImpl(int channels, int squeezed);
+  torch::Tensor forward(const torch::Tensor& x);
+
+ private:
+  torch::nn::Conv2d fc1_{nullptr}, fc2_{nullptr};
+};
+TORCH_MODULE(SqueezeExcite);
+
+// One row of the MobileNetV3 tables: input, kernel, expanded and output
+// channels, squeeze-excite, activation, stride, dilation.
+struct BlockSpec {
+  int in, kernel, expanded, out;
+  bool se;
+  Act act;
+  int stride, dilation;
+};
+
+class InvertedResidualImpl : public torch::nn::Module {
+ public:
+  explicit InvertedResidualImpl(const BlockSpec& spec);
+  torch::Tensor forward(const torch::Tensor& x);
+
+ private:
+  ConvBn expand_{nullptr}, depthwise_{nullptr}, project_{nullptr};
+  SqueezeExcite se_{nullptr};
+  bool residual_;
+};
+TORCH_MODULE(InvertedResidual);
+
+class LrasppNetImpl : public torch::nn::Module {
+ public:
+  explicit LrasppNetImpl(const std::string& arch);
+  // x: N x 3 x H x W floats in [0, 1] (RGB), ideally channels-last.
+  // Returns N x 1 x H x W logits.
+  torch::Tensor forward(const torch::Tensor& x);
+  void set_fused(bool fused);
+
+ private:
+  ConvBn stem_{nullptr}, last_{nullptr};
+  std::vector<InvertedResidual> blocks_;
+  int low_block_ = 0;  // index in blocks_ whose output feeds the low-level branch
+  ConvBn head_cbr_{nullptr};
+  torch::nn::Conv2d head_scale_{nullptr}, low_classifier_{nullptr}, high_classifier_{nullptr};
+  torch::Tensor mean_, inv_std_;  // input normalisation, not registered
+};
+TORCH_MODULE(LrasppNet);
+
+}  // namespace lavender::nn::detail
+
+namespace lavender::nn {
+
+struct SegmentationModel::Impl {
+  ModelConfig config;
+  detail::LrasppNet net{nullptr};
+
+  // Inference needs eval mode and folded batch norm; training the opposite.
+  // Switching is guarded so that predictions from several threads are safe.
+  void prepare_inference();
+  void prepare_training();
+
+  std::mutex mutex;
+  bool inference_ready = false;
+};
+
+// The model's input tensor for a batch of RGB frames (CV_8UC3, same size):
+// N x 3 x H x W floats in [0, 1], channels-last.
+torch::Tensor to_input(const std::vector<const cv::Mat*>& rgb);
+
+}  // namespace lavender::nn

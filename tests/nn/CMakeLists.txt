@@ -1,0 +1,6 @@
+lavender_test(nn_test
+  SOURCES model_test.cc train_test.cc dataset_test.cc augment_test.cc eval_test.cc
+  DEPS lavender_nn lavender_io)
+# The only test that includes torch (slow to compile): batch-norm folding.
+find_package(Torch REQUIRED)
+lavender_test(nn_net_test SOURCES net_test.cc DEPS lavender_nn ${TORCH_LIBRARIES})
