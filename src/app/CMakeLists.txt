@@ -4,3 +4,6 @@ target_compile_definitions(lavender PRIVATE LAVENDER_VERSION="${PROJECT_VERSION}
 # The network's commands; lavender_nn brings libtorch.
 target_sources(lavender PRIVATE cmd_train.cc cmd_eval_seg.cc)
 target_link_libraries(lavender PRIVATE lavender_nn)
+# lavender regress: result tables against a baseline.
+target_sources(lavender PRIVATE cmd_regress.cc)
+target_link_libraries(lavender PRIVATE lavender_sim)

@@ -1,3 +1,3 @@
 lavender_module(io
-  SOURCES files.cc images.cc
+  SOURCES files.cc images.cc plot.cc
   DEPS lavender_common opencv_core opencv_imgproc opencv_imgcodecs)

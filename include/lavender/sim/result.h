@@ -1,0 +1,95 @@
+// What one closed-loop run produced: its trajectory, its events, its metrics
+// and how it ended. Plain data: written to disk by report.h, compared by
+// regress.h.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "lavender/geometry/pose.h"
+
+namespace lavender::sim {
+
+// How a run ended (DESIGN.md §5 and STYLE.md 11: failures are types that
+// become result columns).
+enum class Outcome {
+  kSuccess,          // the base passed the row's end, or end of row was reported near it
+  kCollision,        // the robot touched a plant's woody core
+  kTimeout,          // the time limit passed
+  kStuck,            // no progress along the row for too long
+  kRowLost,          // no gap in the histogram for too long
+  kEarlyEndOfRow,    // the controller reported end of row far from the row's end
+  kDiverged,         // the physics state became non-finite, or the robot left the field
+  kError,            // the run could not be carried out (an exception, a crash)
+};
+
+const char* outcome_name(Outcome o);  // "success", "collision", "timeout", ...
+// The inverse of outcome_name(); nullopt for a name that is none of them.
+std::optional<Outcome> outcome_from_name(std::string_view name);
+
+// One sample of the run, taken every physics tick.
+struct Sample {
+  std::int64_t tick = 0;
+  double t_s = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();          // base origin, world
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  geometry::Pose2 pose;                                        // on the ground plane
+  double v_cmd = 0, omega_cmd = 0;                             // the controller's command in force
+  double v_meas = 0, omega_meas = 0;                           // base forward speed, yaw rate
+  double s_m = 0;                                              // arc length along the corridor's centerline
+  double lateral_m = 0;                                        // signed, positive left of the centerline
+  // The controller's latest decision (held between camera frames).
+  int cluster_first = -1, cluster_last = -1;                   // -1: no gap
+  double d_px = 0;
+  bool end_of_row = false;
+};
+
+struct Event {
+  double t_s = 0;
+  std::string type;        // brush | collision | end_of_row | termination | ...
+  nlohmann::json data;     // details (instance index, position, reason...)
+};
+
+struct Metrics {
+  double rmse_m = 0;              // lateral error sampled at uniform arc length
+  double rmse_spacing_m = 0.05;   // the arc-length step of that sampling
+  int rmse_samples = 0;
+  double s_start_m = 0, s_end_m = 0;  // the part of the row that was driven
+  double path_m = 0;              // distance travelled by the base inside the row
+  double max_abs_lateral_m = 0;
+  int brushes = 0;                // canopy brushes (not failures)
+};
+
+// Where the wall-clock time of a run went, in seconds.
+struct Timing {
+  double render_s = 0, segment_s = 0, control_s = 0, physics_s = 0, output_s = 0, setup_s = 0;
+  int frames = 0;                 // camera frames processed
+  std::int64_t ticks = 0;         // physics steps
+};
+
+struct RunResult {
+  int index = 0;                  // position in the scenario's run list
+  std::string id;                 // folder name, e.g. "run_00_seed_1"
+  std::string type;               // the test type shown in the table ("simulation")
+  std::uint64_t seed = 0;
+  int corridor = 0;
+  bool success = false;
+  Outcome outcome = Outcome::kError;
+  std::string reason;             // outcome_name(outcome), plus detail for errors
+  Metrics metrics;
+  double sim_seconds = 0;
+  double wall_seconds = 0;
+  Timing timing;
+  std::vector<Sample> trajectory;
+  std::vector<Event> events;
+  nlohmann::json config_used;     // the run's full configuration, defaults filled in
+};
+
+}  // namespace lavender::sim

@@ -1,0 +1,209 @@
+#include "lavender/sim/plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "lavender/io/plot.h"
+#include "lavender/sim/report.h"
+
+namespace lavender::sim {
+namespace {
+
+constexpr int kWidth = 1200;
+const cv::Scalar kCanopy{120, 200, 120};
+
+std::string fmt(const char* f, double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, f, v);
+  return text;
+}
+
+const field::Corridor* find_corridor(const field::Field& f, int index) {
+  for (const auto& c : f.corridors) {
+    if (c.index == index) return &c;
+  }
+  return nullptr;
+}
+
+const field::Row* find_row(const field::Field& f, int index) {
+  for (const auto& r : f.rows) {
+    if (r.index == index) return &r;
+  }
+  return nullptr;
+}
+
+// Where an event happened on the ground: its own "position", else the
+// robot's position at the event's time.
+std::optional<Eigen::Vector2d> event_xy(const Event& e, const std::vector<Sample>& traj) {
+  if (e.data.is_object() && e.data.contains("position")) {
+    const auto& p = e.data["position"];
+    if (p.is_array() && p.size() >= 2 && p[0].is_number() && p[1].is_number()) {
+      return Eigen::Vector2d(p[0].get<double>(), p[1].get<double>());
+    }
+  }
+  if (traj.empty()) return std::nullopt;
+  auto it = std::lower_bound(traj.begin(), traj.end(), e.t_s, [](const Sample& s, double t) { return s.t_s < t; });
+  if (it == traj.end()) --it;
+  return Eigen::Vector2d(it->position.x(), it->position.y());
+}
+
+std::string run_line(const RunResult& r) {
+  std::string s = "test " + std::to_string(r.index + 1) + " (seed " + std::to_string(r.seed) + "): ";
+  s += r.metrics.rmse_samples > 0 ? "RMSE " + fmt("%.3f", r.metrics.rmse_m) + " m, " : "no RMSE, ";
+  return s + r.reason;
+}
+
+// The smallest factor from a short list of round numbers that makes a
+// strip `natural_px` tall at true scale at least `min_px` tall.
+int exaggeration(double natural_px, double min_px) {
+  for (int f : {1, 2, 3, 4, 5, 6, 8, 10, 12, 15, 20, 25, 30, 40, 50}) {
+    if (natural_px * f >= min_px) return f;
+  }
+  return 50;
+}
+
+cv::Mat field_panel(const field::Field& field, const RunResult& r) {
+  const field::Corridor* corridor = find_corridor(field, r.corridor);
+  std::vector<const field::Row*> rows;
+  if (corridor) {
+    for (int i : {corridor->right_row, corridor->left_row}) {
+      if (const auto* row = find_row(field, i)) rows.push_back(row);
+    }
+  }
+
+  // Extent: the bounding rows, their canopies and the whole path.
+  double xlo = 0, xhi = field.row_length_m, ylo = 1e300, yhi = -1e300, reach = 0.1;
+  auto take = [&](double x, double y) {
+    xlo = std::min(xlo, x), xhi = std::max(xhi, x), ylo = std::min(ylo, y), yhi = std::max(yhi, y);
+  };
+  for (const auto* row : rows) {
+    for (const auto& p : row->line.points()) take(p.x(), p.y());
+  }
+  if (corridor) {
+    for (const auto& p : corridor->centerline.points()) take(p.x(), p.y());
+  }
+  std::vector<double> px, py, cx, cy, cr;
+  for (const auto& p : field.plants) {
+    if (std::none_of(rows.begin(), rows.end(), [&](auto* row) { return row->index == p.row; })) continue;
+    px.push_back(p.position.x()), py.push_back(p.position.y()), cr.push_back(p.canopy_radius_m);
+    reach = std::max(reach, p.canopy_radius_m);
+  }
+  std::vector<double> tx, ty;
+  for (const auto& s : r.trajectory) {
+    tx.push_back(s.position.x()), ty.push_back(s.position.y());
+    take(s.position.x(), s.position.y());
+  }
+  if (ylo > yhi) ylo = -1, yhi = 1;
+  xlo -= 0.3, xhi += 0.3, ylo -= reach + 0.05, yhi += reach + 0.05;
+
+  io::Plot plot(kWidth, 400);
+  const double x_ppm = (plot.area().width - 1) / (xhi - xlo);
+  const int factor = exaggeration((yhi - ylo) * x_ppm, 260);
+  plot.area_height(static_cast<int>(std::lround((yhi - ylo) * x_ppm * factor)) + 1)
+      .x_range(xlo, xhi)
+      .y_range(ylo, yhi)
+      .legend(io::LegendPlace::kBelow)
+      .xlabel("x along the row [m]")
+      .ylabel(factor == 1 ? "y [m]" : "y [m], exaggerated " + std::to_string(factor) + "x")
+      .title(r.id + ": corridor " + std::to_string(r.corridor) + ", " + run_line(r) + ", path " +
+             fmt("%.2f", r.metrics.path_m) + " m");
+
+  plot.circles(px, py, cr, kCanopy, 0.3, "canopy");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<double> lx, ly;
+    for (const auto& p : rows[i]->line.points()) lx.push_back(p.x()), ly.push_back(p.y());
+    plot.line(lx, ly, {io::colour::kGreen, 1, true}, i == 0 ? "plant rows" : "");
+  }
+  plot.scatter(px, py, io::colour::kGreen, 3, "plants");
+  if (corridor) {
+    std::vector<double> lx, ly;
+    for (const auto& p : corridor->centerline.points()) lx.push_back(p.x()), ly.push_back(p.y());
+    plot.line(lx, ly, {io::colour::kBlue, 2, false}, "centerline");
+  }
+  plot.line(tx, ty, {io::colour::kGold, 2, false}, "robot path");
+
+  std::vector<double> bx, by, kx, ky, hx, hy, hr;
+  for (const auto& e : r.events) {
+    if (e.type != "brush" && e.type != "collision") continue;
+    const auto at = event_xy(e, r.trajectory);
+    if (!at) continue;
+    (e.type == "brush" ? bx : kx).push_back(at->x());
+    (e.type == "brush" ? by : ky).push_back(at->y());
+    if (e.type == "collision" && e.data.is_object() && e.data.contains("instance") &&
+        e.data["instance"].is_number_integer()) {
+      const auto i = e.data["instance"].get<long long>();
+      if (i >= 0 && i < static_cast<long long>(field.plants.size())) {
+        const auto& p = field.plants[i];
+        hx.push_back(p.position.x()), hy.push_back(p.position.y()), hr.push_back(std::max(p.core_radius_m, 0.03));
+      }
+    }
+  }
+  if (!bx.empty()) plot.scatter(bx, by, io::colour::kOrange, 3, "brushes");
+  if (!hx.empty()) plot.circles(hx, hy, hr, io::colour::kRed, 0.9);
+  if (!kx.empty()) plot.scatter(kx, ky, io::colour::kRed, 6, "collisions");
+  if (!r.trajectory.empty()) {
+    const auto& a = r.trajectory.front().position;
+    const auto& b = r.trajectory.back().position;
+    plot.scatter({a.x()}, {a.y()}, io::colour::kBlack, 5, "start");
+    plot.scatter({b.x()}, {b.y()}, io::colour::kPurple, 5, "end");
+  }
+  return plot.render();
+}
+
+// Lateral error against arc length for the given runs, one series each.
+io::Plot lateral_plot(const field::Field& field, const std::vector<const RunResult*>& runs, int height,
+                      bool one_run) {
+  double smin = 0, smax = field.row_length_m, emax = 0.05;
+  for (const auto* r : runs) {
+    for (const auto& s : r->trajectory) {
+      smin = std::min(smin, s.s_m), smax = std::max(smax, s.s_m);
+      if (std::isfinite(s.lateral_m)) emax = std::max(emax, std::abs(s.lateral_m));
+    }
+  }
+  io::Plot plot(kWidth, height);
+  plot.x_range(smin - 0.2, smax + 0.2)
+      .y_range(-1.15 * emax, 1.15 * emax)
+      .xlabel("distance along the row s [m]")
+      .ylabel("lateral error [m], + = left")
+      .hline(0, {io::colour::kBlue, 1, false});
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::vector<double> s, e;
+    for (const auto& q : runs[i]->trajectory) s.push_back(q.s_m), e.push_back(q.lateral_m);
+    plot.line(s, e, {one_run ? io::colour::kGold : io::colour::series(static_cast<int>(i)), 2, false},
+              one_run ? "" : run_line(*runs[i]));
+  }
+  return plot;
+}
+
+}  // namespace
+
+cv::Mat plot_run(const field::Field& field, const RunResult& r) {
+  io::Plot lateral = lateral_plot(field, {&r}, 300, true);
+  const auto& m = r.metrics;
+  lateral.legend(io::LegendPlace::kNone)
+      .title(m.rmse_samples > 0 ? "lateral error: RMSE " + fmt("%.3f", m.rmse_m) + " m over " +
+                                      std::to_string(m.rmse_samples) + " samples every " +
+                                      fmt("%.2f", m.rmse_spacing_m) + " m, max |error| " +
+                                      fmt("%.3f", m.max_abs_lateral_m) + " m"
+                                : "lateral error (no RMSE: the run drove no part of the row)");
+  return io::stack_vertical({field_panel(field, r), lateral.render()});
+}
+
+cv::Mat plot_scenario(const field::Field& field, const std::vector<RunResult>& runs) {
+  std::vector<const RunResult*> order;
+  for (const auto& r : runs) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->index < b->index; });
+  const BatchStats st = batch_stats(runs);
+  std::string title = std::to_string(st.runs) + " runs: " + success_rate_text(st.successes, st.runs) + " succeeded";
+  if (st.rmse_runs > 0) {
+    title += ", RMSE " + fmt("%.3f", st.rmse_mean_m) + " +/- " + fmt("%.3f", st.rmse_std_m) + " m";
+  }
+  io::Plot plot = lateral_plot(field, order, 560, false);
+  plot.title(title).legend(order.size() > 8 ? io::LegendPlace::kBelow : io::LegendPlace::kTopRight);
+  return plot.render();
+}
+
+}  // namespace lavender::sim

@@ -1,0 +1,354 @@
+#include "lavender/sim/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "csv.h"
+#include "lavender/common/error.h"
+#include "lavender/io/files.h"
+
+namespace lavender::sim {
+namespace {
+
+using nlohmann::json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// One list of fields per struct, walked by both the writer and the reader,
+// so result.json cannot gain a key that does not read back.
+template <class M, class F>
+void visit_metrics(M& m, F&& f) {
+  f("rmse_m", m.rmse_m);
+  f("rmse_spacing_m", m.rmse_spacing_m);
+  f("rmse_samples", m.rmse_samples);
+  f("s_start_m", m.s_start_m);
+  f("s_end_m", m.s_end_m);
+  f("path_m", m.path_m);
+  f("max_abs_lateral_m", m.max_abs_lateral_m);
+  f("brushes", m.brushes);
+}
+
+template <class T, class F>
+void visit_timing(T& t, F&& f) {
+  f("render_s", t.render_s);
+  f("segment_s", t.segment_s);
+  f("control_s", t.control_s);
+  f("physics_s", t.physics_s);
+  f("output_s", t.output_s);
+  f("setup_s", t.setup_s);
+  f("frames", t.frames);
+  f("ticks", t.ticks);
+}
+
+template <class R, class F>
+void visit_run(R& r, F&& f) {
+  f("index", r.index);
+  f("id", r.id);
+  f("type", r.type);
+  f("seed", r.seed);
+  f("corridor", r.corridor);
+  f("success", r.success);
+  f("reason", r.reason);
+  f("sim_seconds", r.sim_seconds);
+  f("wall_seconds", r.wall_seconds);
+}
+
+// Reads one field of result.json, checking its JSON type.
+class FieldReader {
+ public:
+  FieldReader(const std::filesystem::path& file, const json& object, std::string prefix)
+      : file_(file), object_(object), prefix_(std::move(prefix)) {}
+
+  template <class T>
+  void operator()(const char* key, T& out) const {
+    const json& v = at(key);
+    if constexpr (std::is_same_v<T, bool>) {
+      if (!v.is_boolean()) fail(key, "must be true or false", v);
+      out = v.get<bool>();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!v.is_string()) fail(key, "must be a string", v);
+      out = v.get<std::string>();
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (v.is_null()) {
+        out = kNaN;  // JSON has no NaN: the writer turned it into null
+      } else {
+        if (!v.is_number()) fail(key, "must be a number", v);
+        out = v.get<T>();
+      }
+    } else if constexpr (std::is_unsigned_v<T>) {
+      if (!v.is_number_unsigned()) fail(key, "must be a non-negative integer", v);
+      out = v.get<T>();
+    } else {
+      if (!v.is_number_integer()) fail(key, "must be an integer", v);
+      out = v.get<T>();
+    }
+  }
+
+  const json& at(const char* key) const {
+    if (!object_.is_object() || !object_.contains(key)) {
+      throw InputError(file_.string() + ": " + prefix_ + key + ": missing");
+    }
+    return object_.at(key);
+  }
+
+  [[noreturn]] void fail(const char* key, const char* rule, const json& v) const {
+    throw InputError(file_.string() + ": " + prefix_ + key + ": " + rule + ", got " + v.dump());
+  }
+
+ private:
+  const std::filesystem::path& file_;
+  const json& object_;
+  std::string prefix_;
+};
+
+json software_json() { return {{"name", "lavender"}, {"version", LAVENDER_VERSION}}; }
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(); }
+
+std::vector<const RunResult*> by_index(const std::vector<RunResult>& runs) {
+  std::vector<const RunResult*> order;
+  for (const auto& r : runs) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->index < b->index; });
+  return order;
+}
+
+bool has_rmse(const RunResult& r) { return r.metrics.rmse_samples > 0 && std::isfinite(r.metrics.rmse_m); }
+
+std::string fixed(double v, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, v);
+  return text;
+}
+
+// The test type of the overall row: the runs' common type, or "mixed".
+std::string common_type(const std::vector<const RunResult*>& runs) {
+  if (runs.empty()) return "";
+  for (const auto* r : runs) {
+    if (r->type != runs.front()->type) return "mixed";
+  }
+  return runs.front()->type;
+}
+
+std::string md_cell(std::string s) {
+  for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2) s.replace(p, 1, "\\|");
+  for (char& c : s) c = c == '\n' ? ' ' : c;
+  return s;
+}
+
+}  // namespace
+
+BatchStats batch_stats(const std::vector<RunResult>& runs) {
+  BatchStats st;
+  std::vector<double> rmse;
+  for (const auto& r : runs) {
+    ++st.runs;
+    st.successes += r.success ? 1 : 0;
+    st.total_path_m += r.metrics.path_m;
+    st.sim_seconds += r.sim_seconds;
+    if (has_rmse(r)) rmse.push_back(r.metrics.rmse_m);
+  }
+  st.success_rate = st.runs > 0 ? static_cast<double>(st.successes) / st.runs : 0.0;
+  st.rmse_runs = static_cast<int>(rmse.size());
+  if (rmse.empty()) {
+    st.rmse_mean_m = st.rmse_std_m = kNaN;
+    return st;
+  }
+  double sum = 0;
+  for (double v : rmse) sum += v;
+  st.rmse_mean_m = sum / rmse.size();
+  double sq = 0;
+  for (double v : rmse) sq += (v - st.rmse_mean_m) * (v - st.rmse_mean_m);
+  st.rmse_std_m = rmse.size() > 1 ? std::sqrt(sq / (rmse.size() - 1)) : 0.0;
+  return st;
+}
+
+std::string success_rate_text(int successes, int runs) {
+  const double pct = runs > 0 ? 100.0 * successes / runs : 0.0;
+  return std::to_string(successes) + "/" + std::to_string(runs) + " (" + fixed(pct, 0) + " %)";
+}
+
+void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, int every_n_ticks) {
+  if (every_n_ticks < 1) throw std::invalid_argument("write_run_files: every_n_ticks must be >= 1");
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < r.trajectory.size(); i += every_n_ticks) rows.push_back(i);
+  if (!r.trajectory.empty() && rows.back() != r.trajectory.size() - 1) rows.push_back(r.trajectory.size() - 1);
+
+  std::string csv_text =
+      "t_s,x,y,z,yaw,v_cmd,omega_cmd,v_meas,omega_meas,s_m,lateral_m,cluster_first,cluster_last,d_px,end_of_row\n";
+  std::string tum = "# timestamp tx ty tz qx qy qz qw\n";
+  char line[512];
+  for (std::size_t i : rows) {
+    const Sample& s = r.trajectory[i];
+    // 6 decimals: micrometres and microseconds, far below what the metrics resolve.
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%d,%.3f,%d\n", s.t_s,
+                  s.position.x(), s.position.y(), s.position.z(), s.pose.yaw, s.v_cmd, s.omega_cmd, s.v_meas,
+                  s.omega_meas, s.s_m, s.lateral_m, s.cluster_first, s.cluster_last, s.d_px, s.end_of_row ? 1 : 0);
+    csv_text += line;
+    const Eigen::Quaterniond q = s.orientation.normalized();
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", s.t_s, s.position.x(),
+                  s.position.y(), s.position.z(), q.x(), q.y(), q.z(), q.w());
+    tum += line;
+  }
+
+  std::string events;
+  for (const Event& e : r.events) {
+    json j = {{"t_s", e.t_s}, {"type", e.type}};
+    if (e.data.is_object()) {
+      for (const auto& [k, v] : e.data.items()) j[j.contains(k) ? "data." + k : k] = v;
+    } else if (!e.data.is_null()) {
+      j["data"] = e.data;
+    }
+    events += j.dump() + "\n";
+  }
+
+  io::write_file_atomic(run_dir / "trajectory.csv", csv_text);
+  io::write_file_atomic(run_dir / "trajectory.tum", tum);
+  io::write_file_atomic(run_dir / "events.jsonl", events);
+  io::write_file_atomic(run_dir / "result.json", result_json(r).dump(2) + "\n");
+}
+
+json result_json(const RunResult& r) {
+  json j;
+  visit_run(r, [&](const char* k, const auto& v) { j[k] = v; });
+  j["outcome"] = outcome_name(r.outcome);
+  json m, t;
+  visit_metrics(r.metrics, [&](const char* k, const auto& v) { m[k] = v; });
+  visit_timing(r.timing, [&](const char* k, const auto& v) { t[k] = v; });
+  j["metrics"] = m;
+  j["timing"] = t;
+  j["config_used"] = r.config_used;
+  j["software"] = software_json();
+  return j;
+}
+
+RunResult read_result_json(const std::filesystem::path& file) {
+  json j;
+  try {
+    j = json::parse(io::read_file(file));
+  } catch (const json::parse_error& e) {
+    throw InputError(file.string() + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) throw InputError(file.string() + ": must hold a JSON object");
+  RunResult r;
+  const FieldReader top(file, j, "");
+  visit_run(r, top);
+  const json& outcome = top.at("outcome");
+  const auto o = outcome.is_string() ? outcome_from_name(outcome.get<std::string>()) : std::nullopt;
+  if (!o) top.fail("outcome", "must be an outcome name (success, collision, ...)", outcome);
+  r.outcome = *o;
+  visit_metrics(r.metrics, FieldReader(file, top.at("metrics"), "metrics."));
+  visit_timing(r.timing, FieldReader(file, top.at("timing"), "timing."));
+  r.config_used = top.at("config_used");
+  return r;
+}
+
+json run_entry(const RunResult& r) {
+  return {{"test", r.index + 1},
+          {"id", r.id},
+          {"type", r.type},
+          {"seed", r.seed},
+          {"corridor", r.corridor},
+          {"path_m", r.metrics.path_m},
+          {"rmse_m", has_rmse(r) ? json(r.metrics.rmse_m) : json()},
+          {"rmse_samples", r.metrics.rmse_samples},
+          {"success", r.success},
+          {"reason", r.reason},
+          {"brushes", r.metrics.brushes},
+          {"sim_seconds", r.sim_seconds},
+          {"wall_seconds", r.wall_seconds}};
+}
+
+json summary_json(const std::vector<RunResult>& runs, const json& config_given, const json& config_used,
+                  double wall_seconds) {
+  const BatchStats st = batch_stats(runs);
+  json per_run = json::array();
+  Timing sum;
+  for (const RunResult* r : by_index(runs)) {
+    per_run.push_back(run_entry(*r));
+    const Timing& t = r->timing;
+    sum.render_s += t.render_s;
+    sum.segment_s += t.segment_s;
+    sum.control_s += t.control_s;
+    sum.physics_s += t.physics_s;
+    sum.output_s += t.output_s;
+    sum.setup_s += t.setup_s;
+    sum.frames += t.frames;
+    sum.ticks += t.ticks;
+  }
+  json seconds, ms_per_frame;
+  const std::pair<const char*, double> stages[] = {{"render", sum.render_s},   {"segment", sum.segment_s},
+                                                   {"control", sum.control_s}, {"physics", sum.physics_s},
+                                                   {"output", sum.output_s}};
+  for (const auto& [stage, s] : stages) {
+    seconds[stage] = s;
+    ms_per_frame[stage] = sum.frames > 0 ? json(1000.0 * s / sum.frames) : json();
+  }
+  seconds["setup"] = sum.setup_s;  // once per run, not per frame
+  json j;
+  j["runs"] = st.runs;
+  j["successes"] = st.successes;
+  j["success_rate"] = st.success_rate;
+  j["rmse_mean_m"] = number_or_null(st.rmse_mean_m);
+  j["rmse_std_m"] = number_or_null(st.rmse_std_m);
+  j["total_path_m"] = st.total_path_m;
+  j["sim_seconds"] = st.sim_seconds;
+  j["wall_seconds"] = wall_seconds;
+  j["real_time_factor"] = wall_seconds > 0 ? json(st.sim_seconds / wall_seconds) : json();
+  j["per_run"] = per_run;
+  j["config_given"] = config_given;
+  j["config_used"] = config_used;
+  j["timing"] = {{"frames", sum.frames}, {"ticks", sum.ticks}, {"ms_per_frame", ms_per_frame}, {"seconds", seconds}};
+  j["software"] = software_json();
+  return j;
+}
+
+std::string table_markdown(const std::vector<RunResult>& runs, const std::string& title) {
+  const auto order = by_index(runs);
+  const BatchStats st = batch_stats(runs);
+  std::ostringstream out;
+  if (!title.empty()) out << "### " << md_cell(title) << "\n\n";
+  out << "| Test number | Test type | Path length [m] | RMSE [m] | Result |\n";
+  out << "| --- | --- | ---: | ---: | --- |\n";
+  double spacing = 0;
+  for (const RunResult* r : order) {
+    out << "| test " << r->index + 1 << " | " << md_cell(r->type) << " | " << fixed(r->metrics.path_m, 2) << " | "
+        << (has_rmse(*r) ? fixed(r->metrics.rmse_m, 3) : "–") << " | " << md_cell(r->reason) << " |\n";
+    if (has_rmse(*r)) spacing = r->metrics.rmse_spacing_m;
+  }
+  const std::string rmse = st.rmse_runs > 0 ? fixed(st.rmse_mean_m, 3) + " ± " + fixed(st.rmse_std_m, 3) : "–";
+  out << "| overall | " << md_cell(common_type(order)) << " | " << fixed(st.total_path_m, 2) << " | " << rmse
+      << " | " << success_rate_text(st.successes, st.runs) << " |\n\n";
+  out << "RMSE: lateral error to the corridor centerline, sampled every " << fixed(spacing, 3)
+      << " m of arc length over the part of the row each run drove. Overall: mean ± sample standard deviation "
+         "(n − 1) over the "
+      << st.rmse_runs << " of " << st.runs << " runs that drove part of the row, failed runs included.\n";
+  return out.str();
+}
+
+std::string table_csv(const std::vector<RunResult>& runs) {
+  const BatchStats st = batch_stats(runs);
+  std::string out = "test,id,seed,type,path_m,rmse_m,rmse_std_m,success,successes,runs,reason\n";
+  for (const RunResult* r : by_index(runs)) {
+    out += std::to_string(r->index + 1) + "," + csv::quote(r->id) + "," + std::to_string(r->seed) + "," +
+           csv::quote(r->type) + "," + csv::number(r->metrics.path_m) + "," +
+           (has_rmse(*r) ? csv::number(r->metrics.rmse_m) : "") + ",," + (r->success ? "1" : "0") + ",,," +
+           csv::quote(r->reason) + "\n";
+  }
+  out += "overall,,,," + csv::number(st.total_path_m) + "," + csv::number(st.rmse_mean_m) + "," +
+         csv::number(st.rmse_std_m) + "," + csv::number(st.success_rate) + "," + std::to_string(st.successes) + "," +
+         std::to_string(st.runs) + ",\n";
+  return out;
+}
+
+void write_batch_files(const std::filesystem::path& dir, const std::vector<RunResult>& runs,
+                       const json& config_given, const json& config_used, double wall_seconds,
+                       const std::string& title) {
+  io::write_file_atomic(dir / "summary.json", summary_json(runs, config_given, config_used, wall_seconds).dump(2) + "\n");
+  io::write_file_atomic(dir / "table.md", table_markdown(runs, title));
+  io::write_file_atomic(dir / "table.csv", table_csv(runs));
+}
+
+}  // namespace lavender::sim

@@ -1,0 +1,38 @@
+#include "lavender/sim/result.h"
+
+#include <array>
+#include <utility>
+
+namespace lavender::sim {
+namespace {
+
+// One table for both directions, so a new outcome cannot get a name that
+// does not read back.
+constexpr std::array<std::pair<Outcome, const char*>, 8> kNames{{
+    {Outcome::kSuccess, "success"},
+    {Outcome::kCollision, "collision"},
+    {Outcome::kTimeout, "timeout"},
+    {Outcome::kStuck, "stuck"},
+    {Outcome::kRowLost, "row_lost"},
+    {Outcome::kEarlyEndOfRow, "early_end_of_row"},
+    {Outcome::kDiverged, "diverged"},
+    {Outcome::kError, "error"},
+}};
+
+}  // namespace
+
+const char* outcome_name(Outcome o) {
+  for (const auto& [outcome, name] : kNames) {
+    if (outcome == o) return name;
+  }
+  return "error";
+}
+
+std::optional<Outcome> outcome_from_name(std::string_view name) {
+  for (const auto& [outcome, n] : kNames) {
+    if (name == n) return outcome;
+  }
+  return std::nullopt;
+}
+
+}  // namespace lavender::sim
