@@ -1,0 +1,21 @@
+// Sensor noise applied to a rendered frame, on the CPU, drawn from a
+// generator seeded by the frame seed (never the clock), so a noisy frame is
+// as reproducible as a clean one.
+#pragma once
+
+#include <cstdint>
+
+#include <opencv2/core.hpp>
+
+#include "lavender/render/camera.h"
+
+namespace lavender::render {
+
+// Gaussian error with sigma(z) = sigma_at_1m_m * z^2, then holes; readings
+// pushed outside [depth_min_m, depth_max_m] become 0. No-op when both are 0.
+void add_depth_noise(cv::Mat& depth_m, const CameraParams& camera, std::uint64_t frame_seed);
+
+// Per-channel Gaussian noise of camera.rgb_noise levels; no-op when 0.
+void add_rgb_noise(cv::Mat& rgb, const CameraParams& camera, std::uint64_t frame_seed);
+
+}  // namespace lavender::render

@@ -1,0 +1,99 @@
+// The renderer: draws a Field from a camera pose into one framebuffer object
+// and reads back colour, depth and labels.
+//
+// Built once per world: it uploads the terrain (as chunks with distance-based
+// levels of detail) and every model's three meshes, then keeps only GL
+// objects; the Field and the meshes stay the caller's, immutable and shared.
+// Per frame it culls instances against the view frustum on the CPU, picks
+// each instance's level of detail by distance, and draws each (model, level)
+// with one instanced call.
+//
+// Threading: a Renderer owns its GL context (egl_context.h) and must be used
+// from one thread at a time; give each parallel run its own Renderer.
+// Rendering is deterministic: the same inputs give the same bytes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lavender/config/visit.h"
+#include "lavender/field/field.h"
+#include "lavender/mesh/mesh.h"
+#include "lavender/render/camera.h"
+#include "lavender/render/egl_context.h"
+#include "lavender/render/frame.h"
+#include "lavender/render/lighting.h"
+
+namespace lavender::render {
+
+// The meshes of Field::models, indexed like it: meshes[m][l] is model m at
+// level l (0 = fine, 1 = medium, 2 = coarse). A null coarser level reuses
+// the next finer one.
+using ModelMeshes = std::vector<std::array<std::shared_ptr<const mesh::Mesh>, 3>>;
+
+// Loads every model's levels with mesh::load_mesh, from the paths in
+// Field::models (the generator resolves them under its assets folder).
+ModelMeshes load_model_meshes(const field::Field& field);
+
+// Quality settings: the trade between cost and fidelity. Keys under `render.`.
+struct RenderParams {
+  // Distances are for the default 224-pixel D435 view and grow with the
+  // pixels per radian of larger images. At 3 m a mature plant spans about 35
+  // x 30 px at 224, which the medium mesh (about 450 triangles) already fills;
+  // at 8 m about 13 x 10 px, which the coarse one (about 100) does.
+  double lod_medium_m = 3.0;    // plants farther than this use the medium mesh
+  double lod_coarse_m = 8.0;    // and farther than this the coarse one
+  double terrain_lod_m = 3.0;   // terrain chunks halve their resolution at 1, 2, 4, 8 times this distance
+  int shadow_map_px = 512;      // side of the square shadow map: 2 cm texels over 10 m
+  double shadow_extent_m = 10.0;// side of the ground square ahead of the camera that receives shadows
+  double far_m = 300.0;         // far clipping plane (sky beyond)
+
+  template <class V>
+  void visit(V& v) {
+    v("lod_medium_m", lod_medium_m, config::positive());
+    v("lod_coarse_m", lod_coarse_m, config::positive());
+    v("terrain_lod_m", terrain_lod_m, config::positive());
+    v("shadow_map_px", shadow_map_px, config::int_in_range(64, 8192));
+    v("shadow_extent_m", shadow_extent_m, config::positive());
+    v("far_m", far_m, config::positive());
+  }
+};
+
+class Renderer {
+ public:
+  // Creates its EGL context (DeviceChoice from LAVENDER_EGL_DEVICE by
+  // default) and uploads the scene. Throws InputError when `meshes` does not
+  // match field.models, std::runtime_error on GL failures.
+  Renderer(const field::Field& field, const ModelMeshes& meshes, const RenderParams& params = {},
+           DeviceChoice device = device_choice_from_env());
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders the view from `world_from_camera` (camera.h's frame). The frame
+  // seed drives the sensor noise only; with no noise configured it changes
+  // nothing.
+  RgbdFrame render(const Eigen::Isometry3d& world_from_camera, const CameraParams& camera,
+                   const Lighting& lighting, std::uint64_t frame_seed);
+
+  // Convenience: the camera pose from the robot base's pose and the mount.
+  RgbdFrame render_from_base(const Eigen::Isometry3d& world_from_base, const CameraParams& camera,
+                             const Lighting& lighting, std::uint64_t frame_seed) {
+    return render(world_from_camera(world_from_base, camera.mount), camera, lighting, frame_seed);
+  }
+
+  const RenderStats& last_stats() const { return stats_; }
+  const ContextInfo& context_info() const;
+
+ private:
+  struct Gl;
+  std::unique_ptr<EglContext> context_;
+  std::unique_ptr<Gl> gl_;
+  RenderStats stats_;
+};
+
+}  // namespace lavender::render

@@ -1,0 +1,121 @@
+// GLSL 3.30 core sources of the renderer's three programs (private).
+#pragma once
+
+namespace lavender::render::shaders {
+
+// Terrain, plants and weeds. Instance attributes place, turn, scale and tint
+// a model; the terrain draws with them disabled (identity constants).
+//
+// Lit per vertex, shadow look-up included: on llvmpipe the fragment shader
+// runs for every covered pixel of every layer of foliage, and moving the
+// lighting out of it halved the frame time. Both sides of a surface are lit
+// (foliage is two-sided) and the fragment shader picks the one it sees.
+inline constexpr const char* kSceneVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+layout(location = 3) in vec4 i_position_scale;
+layout(location = 4) in vec4 i_cos_sin;
+layout(location = 5) in vec4 i_tint;
+uniform mat4 u_view_proj;
+uniform mat4 u_light_view_proj;
+uniform vec3 u_sun_dir;
+uniform vec3 u_sun_colour;      // direct irradiance, clouds applied
+uniform vec3 u_fill_colour;     // sky light on an upward surface
+uniform vec3 u_bounce_colour;   // light from the ground on a downward surface
+uniform vec3 u_haze_colour;
+uniform vec3 u_camera;
+uniform float u_exposure;
+uniform int u_use_shadow;
+uniform float u_shadow_bias;    // in shadow-map depth units
+uniform sampler2DShadow u_shadow;
+out vec3 v_front;               // sRGB-encoded colour of the side the normal faces
+out vec3 v_back;                // and of the other side
+vec3 encode_srgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+vec3 shade(vec3 n, vec3 albedo, float lit, float haze) {
+  float direct = max(dot(n, u_sun_dir), 0.0) * lit;
+  float up = 0.5 + 0.5 * n.z;
+  vec3 light = u_sun_colour * direct + u_fill_colour * up + u_bounce_colour * (1.0 - up);
+  return encode_srgb(mix(albedo * light, u_haze_colour, haze) * u_exposure);
+}
+void main() {
+  vec2 cs = i_cos_sin.xy;
+  vec3 p = a_position * i_position_scale.w;
+  vec3 world = vec3(cs.x * p.x - cs.y * p.y, cs.y * p.x + cs.x * p.y, p.z) + i_position_scale.xyz;
+  vec3 n = normalize(vec3(cs.x * a_normal.x - cs.y * a_normal.y, cs.y * a_normal.x + cs.x * a_normal.y, a_normal.z));
+  float lit = 1.0;
+  if (u_use_shadow == 1) {
+    vec4 l = u_light_view_proj * vec4(world, 1.0);
+    vec3 s = l.xyz / l.w * 0.5 + 0.5;
+    if (all(greaterThan(s, vec3(0.0))) && all(lessThan(s, vec3(1.0)))) {
+      lit = texture(u_shadow, vec3(s.xy, s.z - u_shadow_bias));
+    }
+  }
+  // Aerial haze, so that the far rows fade as they do outdoors.
+  float haze = 1.0 - exp(-distance(world, u_camera) / 250.0);
+  vec3 albedo = a_colour * i_tint.rgb;
+  v_front = shade(n, albedo, lit, haze);
+  v_back = shade(-n, albedo, lit, haze);
+  gl_Position = u_view_proj * vec4(world, 1.0);
+}
+)";
+
+inline constexpr const char* kSceneFragment = R"(#version 330 core
+in vec3 v_front;
+in vec3 v_back;
+uniform uint u_label;
+layout(location = 0) out vec4 o_colour;
+layout(location = 1) out uint o_label;
+void main() {
+  o_colour = vec4(gl_FrontFacing ? v_front : v_back, 1.0);
+  o_label = u_label;
+}
+)";
+
+// Depth only, from the sun.
+inline constexpr const char* kShadowFragment = R"(#version 330 core
+void main() {}
+)";
+
+// The sky: a full-screen triangle on the far plane, drawn last where nothing
+// else was.
+inline constexpr const char* kSkyVertex = R"(#version 330 core
+out vec2 v_ndc;
+void main() {
+  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  v_ndc = p;
+  gl_Position = vec4(p, 1.0, 1.0);
+}
+)";
+
+inline constexpr const char* kSkyFragment = R"(#version 330 core
+in vec2 v_ndc;
+uniform vec3 u_forward;  // camera axes in the world, scaled by the tangents of the half fields of view
+uniform vec3 u_right;
+uniform vec3 u_up;
+uniform vec3 u_zenith;
+uniform vec3 u_horizon;
+uniform vec3 u_sun_dir;
+uniform vec3 u_sun_glow;
+uniform float u_exposure;
+layout(location = 0) out vec4 o_colour;
+layout(location = 1) out uint o_label;
+vec3 encode_srgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+void main() {
+  vec3 d = normalize(u_forward + v_ndc.x * u_right + v_ndc.y * u_up);
+  float e = max(d.z, 0.0);
+  vec3 c = mix(u_horizon, u_zenith, sqrt(e));
+  float s = max(dot(d, u_sun_dir), 0.0);
+  c += u_sun_glow * (pow(s, 400.0) * 8.0 + pow(s, 12.0) * 0.25);
+  o_colour = vec4(encode_srgb(c * u_exposure), 1.0);
+  o_label = 0u;
+}
+)";
+
+}  // namespace lavender::render::shaders

@@ -1,0 +1,251 @@
+// The renderer against hand-computed expectations, on a real EGL context
+// (llvmpipe without a GPU; no display needed).
+#include "lavender/render/renderer.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "lavender/common/error.h"
+#include "lavender/render/labels.h"
+#include "test_scene.h"
+
+namespace lavender::render {
+namespace {
+
+using testing::add_model;
+using testing::box_mesh;
+using testing::flat_field;
+using testing::instance;
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Depth tolerance: 1 mm. The depth buffer is 32-bit float; window depth d
+// is near 1 where float steps are 6e-8, and z = 2nf / (f + n - (2d - 1)(f - n))
+// magnifies a step by about z^2 / n (n = 0.05 m): 5e-5 m at 6.5 m, the
+// farthest pixel checked. llvmpipe interpolates d in float32 with a few
+// such steps of error, so the error stays well under 1 mm; a wrong pixel
+// centre or field of view would be off by centimetres.
+constexpr double kDepthTolerance = 1e-3;
+
+std::uint8_t label_at(const RgbdFrame& f, int v, int u) { return f.label.at<std::uint8_t>(v, u); }
+float depth_at(const RgbdFrame& f, int v, int u) { return f.depth_m.at<float>(v, u); }
+
+TEST(Renderer, FlatSoilReadsAnalyticDepth) {
+  const field::Field field = flat_field();
+  Renderer renderer(field, {});
+  const CameraParams camera;  // D435 at 224 x 224, 0.55 m up, pitched 15° down
+  ASSERT_EQ(camera.width, 224);
+  const Eigen::Isometry3d base = base_pose(2.0, 1.0, 0.0, 0.0, 0.0, 0.3);
+  const RgbdFrame frame = renderer.render_from_base(base, camera, LightingParams{}.at(0), 1);
+  ASSERT_EQ(frame.depth_m.rows, 224);
+  ASSERT_EQ(frame.depth_m.cols, 224);
+  ASSERT_EQ(frame.depth_m.type(), CV_32F);
+  const Intrinsics k = intrinsics(camera);
+  const double h = camera.mount.height_m, pitch = camera.mount.pitch_deg * kDeg;
+  int checked = 0;
+  for (int v : {50, 60, 90, 112, 160, 223}) {
+    for (int u : {0, 57, 112, 170, 223}) {
+      // The ray through the pixel centre, in the camera frame, has x = 1 and
+      // z = -(v + 0.5 - cy) / fy; pitched down it falls by sin(p) + yn cos(p)
+      // per unit of depth, and it starts h above the ground.
+      const double yn = (v + 0.5 - k.cy) / k.fy;
+      const double expected = h / (std::sin(pitch) + yn * std::cos(pitch));
+      EXPECT_EQ(label_at(frame, v, u), static_cast<int>(Label::kSoil)) << v << "," << u;
+      if (expected > camera.depth_max_m) {
+        EXPECT_EQ(depth_at(frame, v, u), 0.0f) << "beyond depth_max_m at " << v << "," << u;
+      } else {
+        EXPECT_NEAR(depth_at(frame, v, u), expected, kDepthTolerance) << v << "," << u;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 20);
+  // The horizon is 15° above the centre: the top rows are sky, with no depth.
+  const int horizon_row = static_cast<int>(k.cy - k.fy * std::tan(pitch));
+  for (int u : {0, 112, 223}) {
+    EXPECT_EQ(label_at(frame, horizon_row - 3, u), static_cast<int>(Label::kSky));
+    EXPECT_EQ(depth_at(frame, horizon_row - 3, u), 0.0f);
+    EXPECT_EQ(label_at(frame, 0, u), static_cast<int>(Label::kSky));
+  }
+  // Plausible colours: a bluish sky over brown soil.
+  const cv::Vec3b sky = frame.rgb.at<cv::Vec3b>(0, 112), soil = frame.rgb.at<cv::Vec3b>(200, 112);
+  EXPECT_GT(sky[2], sky[0]);
+  EXPECT_GT(soil[0], soil[2]);
+}
+
+TEST(Renderer, FullPoseWithRollReadsRayDepth) {
+  // A rolled and pitched base: depth from intersecting each pixel's ray with
+  // the ground, in double precision.
+  const field::Field field = flat_field();
+  Renderer renderer(field, {});
+  CameraParams camera;
+  camera.width = 160;
+  camera.height = 120;
+  const Eigen::Isometry3d base = base_pose(5.0, -2.0, 0.1, 0.08, -0.05, -0.7);
+  const Eigen::Isometry3d cam = world_from_camera(base, camera.mount);
+  const RgbdFrame frame = renderer.render(cam, camera, LightingParams{}.at(0), 1);
+  const Intrinsics k = intrinsics(camera);
+  int checked = 0;
+  for (int v = 40; v < 120; v += 13) {
+    for (int u = 3; u < 160; u += 31) {
+      const Eigen::Vector3d ray_camera(1, -(u + 0.5 - k.cx) / k.fx, -(v + 0.5 - k.cy) / k.fy);
+      const Eigen::Vector3d ray = cam.linear() * ray_camera;
+      const double t = -cam.translation().z() / ray.z();  // depth, as ray_camera.x() = 1
+      if (t <= 0 || t > camera.depth_max_m) continue;
+      EXPECT_NEAR(depth_at(frame, v, u), t, kDepthTolerance) << v << "," << u;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 20);
+}
+
+struct PlantScene {
+  field::Field field = flat_field();
+  ModelMeshes meshes;
+  PlantScene() {
+    const int lavender = add_model(field, meshes, field::InstanceKind::kLavender,
+                                   {box_mesh(0.2, 0.2, 0.8), nullptr, nullptr});
+    const int weed = add_model(field, meshes, field::InstanceKind::kWeed,
+                               {box_mesh(0.1, 0.2, 0.4, {0.2f, 0.5f, 0.1f}), nullptr, nullptr});
+    // Straight ahead: the front face at x = 2.8, 2.4 m from the camera.
+    field.plants.push_back(instance(field::InstanceKind::kLavender, lavender, {3.0, 0.0, 0.0}));
+    // To the right, turned 90° and scaled 1.5: 0.3 deep, 0.15 across, front face at x = 2.8.
+    field.weeds.push_back(instance(field::InstanceKind::kWeed, weed, {3.1, -1.5, 0.0}, M_PI / 2, 1.5));
+  }
+  static CameraParams level_camera() {
+    CameraParams c;
+    c.mount.pitch_deg = 0;  // optical axis level, 0.55 m above the ground
+    return c;
+  }
+};
+
+TEST(Renderer, PlantStraightAheadIsLavenderAtItsDistance) {
+  PlantScene scene;
+  Renderer renderer(scene.field, scene.meshes);
+  const CameraParams camera = PlantScene::level_camera();
+  const RgbdFrame frame =
+      renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, LightingParams{}.at(0), 1);
+  const Intrinsics k = intrinsics(camera);
+  // The face spans y in [-0.2, 0.2] at 2.4 m: columns cx -+ fx * 0.2 / 2.4 = 112 -+ 13.5.
+  for (int u : {100, 106, 112, 118, 124}) {
+    for (int v : {90, 112, 140, 200}) {
+      // Rows below the horizon hit the face while its bottom (z = -0.55 in the
+      // camera frame) is below the ray: v + 0.5 < cy + fy * 0.55 / 2.4 = 177.9.
+      if (v + 0.5 > k.cy + k.fy * 0.55 / 2.4) continue;
+      EXPECT_EQ(label_at(frame, v, u), static_cast<int>(Label::kLavender)) << v << "," << u;
+      EXPECT_NEAR(depth_at(frame, v, u), 2.4, kDepthTolerance) << v << "," << u;
+    }
+  }
+  // Its top (0.25 m above the camera) at v = cy - fy * 0.25 / 2.4 = 82.0.
+  EXPECT_EQ(label_at(frame, 84, 112), static_cast<int>(Label::kLavender));
+  EXPECT_EQ(label_at(frame, 80, 112), static_cast<int>(Label::kSky));
+  // Either side of it: the level camera sees the ground past depth_max_m.
+  for (int u : {95, 130}) {
+    EXPECT_EQ(label_at(frame, 120, u), static_cast<int>(Label::kSoil)) << u;
+    EXPECT_EQ(depth_at(frame, 120, u), 0.0f) << u;
+  }
+  // The weed: centred at u = cx + fx * 1.5 / 2.4 = 213.1, 0.15 m either side (10.1 px).
+  const double weed_u = k.cx + k.fx * 1.5 / 2.4;
+  EXPECT_NEAR(weed_u, 213.1, 0.1);
+  for (int u : {205, 213, 220}) {
+    EXPECT_EQ(label_at(frame, 120, u), static_cast<int>(Label::kWeed)) << u;
+    EXPECT_NEAR(depth_at(frame, 120, u), 2.4, kDepthTolerance) << u;
+  }
+  // Columns 185-202 see the weed's near side (y = -1.35, depths 2.4 to 3.0);
+  // column 180 passes it.
+  EXPECT_EQ(label_at(frame, 120, 195), static_cast<int>(Label::kWeed));
+  EXPECT_EQ(label_at(frame, 120, 180), static_cast<int>(Label::kSoil));
+  EXPECT_EQ(renderer.last_stats().instances_drawn, 2);
+}
+
+TEST(Renderer, SamePoseTwiceGivesIdenticalBytes) {
+  PlantScene scene;
+  CameraParams camera;
+  camera.depth_noise.sigma_at_1m_m = 0.002;
+  camera.depth_noise.hole_fraction = 0.02;
+  camera.rgb_noise = 2.0;
+  const Eigen::Isometry3d base = base_pose(0.3, 0.1, 0, 0, 0, 0.05);
+  const Lighting light = LightingParams{}.at(0);
+  auto same = [](const cv::Mat& a, const cv::Mat& b) {
+    return a.size() == b.size() && a.type() == b.type() &&
+           std::equal(a.datastart, a.dataend, b.datastart);  // continuous matrices
+  };
+  RgbdFrame a, b, c, other_seed;
+  {
+    Renderer renderer(scene.field, scene.meshes);
+    a = renderer.render_from_base(base, camera, light, 42);
+    b = renderer.render_from_base(base, camera, light, 42);
+    other_seed = renderer.render_from_base(base, camera, light, 43);
+  }
+  {
+    Renderer fresh(scene.field, scene.meshes);
+    c = fresh.render_from_base(base, camera, light, 42);
+  }
+  EXPECT_TRUE(same(a.rgb, b.rgb));
+  EXPECT_TRUE(same(a.depth_m, b.depth_m));
+  EXPECT_TRUE(same(a.label, b.label));
+  EXPECT_TRUE(same(a.rgb, c.rgb));
+  EXPECT_TRUE(same(a.depth_m, c.depth_m));
+  EXPECT_TRUE(same(a.label, c.label));
+  // The seed drives the noise only: labels stay, depth and colour change.
+  EXPECT_TRUE(same(a.label, other_seed.label));
+  EXPECT_FALSE(same(a.depth_m, other_seed.depth_m));
+  EXPECT_FALSE(same(a.rgb, other_seed.rgb));
+}
+
+TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
+  field::Field field = flat_field();
+  ModelMeshes meshes;
+  // Three levels told apart by their triangle counts: 36, 24, 12.
+  auto boxes = [](int n) {
+    auto m = std::make_shared<mesh::Mesh>();
+    for (int i = 0; i < n; ++i) {
+      const auto b = box_mesh(0.2, 0.2, 0.5 - 0.1 * i);
+      const auto base = static_cast<std::uint32_t>(m->positions.size());
+      m->positions.insert(m->positions.end(), b->positions.begin(), b->positions.end());
+      m->normals.insert(m->normals.end(), b->normals.begin(), b->normals.end());
+      m->colours.insert(m->colours.end(), b->colours.begin(), b->colours.end());
+      for (auto idx : b->indices) m->indices.push_back(base + idx);
+    }
+    return std::shared_ptr<const mesh::Mesh>(m);
+  };
+  const int model = add_model(field, meshes, field::InstanceKind::kLavender, {boxes(3), boxes(2), boxes(1)});
+  for (double x : {2.5, 8.0, 20.0}) field.plants.push_back(instance(field::InstanceKind::kLavender, model, {x, 0, 0}));
+  field.plants.push_back(instance(field::InstanceKind::kLavender, model, {-3.0, 0, 0}));  // behind
+  Renderer renderer(field, meshes);  // levels change at 5 m and 12 m
+  renderer.render_from_base(Eigen::Isometry3d::Identity(), CameraParams{}, LightingParams{}.at(0), 1);
+  const RenderStats& s = renderer.last_stats();
+  EXPECT_EQ(s.instances_drawn, 3);
+  EXPECT_EQ(s.instances_culled, 1);
+  EXPECT_EQ(s.triangles - s.terrain_triangles, 36 + 24 + 12);
+  EXPECT_GT(s.terrain_triangles, 0);
+}
+
+TEST(Renderer, RejectsMeshesThatDoNotMatchTheModels) {
+  PlantScene scene;
+  scene.meshes.pop_back();
+  EXPECT_THROW(Renderer(scene.field, scene.meshes), InputError);
+}
+
+TEST(EglContext, ParsesTheDeviceChoice) {
+  EXPECT_EQ(parse_device_choice("software"), DeviceChoice::kSoftware);
+  EXPECT_EQ(parse_device_choice(""), DeviceChoice::kAuto);
+  try {
+    parse_device_choice("gpu");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("LAVENDER_EGL_DEVICE"), std::string::npos);
+  }
+}
+
+TEST(EglContext, SoftwareAndSurfacelessBothWork) {
+  for (DeviceChoice choice : {DeviceChoice::kSoftware, DeviceChoice::kSurfaceless}) {
+    EglContext context(choice);
+    EXPECT_FALSE(context.info().renderer.empty());
+    EXPECT_FALSE(context.info().version.empty());
+  }
+}
+
+}  // namespace
+}  // namespace lavender::render

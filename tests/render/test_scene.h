@@ -1,0 +1,72 @@
+// Small scenes built in memory for the render tests: a flat field and boxes
+// as plant models, so expected pixels and depths can be worked out by hand.
+#pragma once
+
+#include <memory>
+
+#include "lavender/field/field.h"
+#include "lavender/mesh/mesh.h"
+#include "lavender/render/renderer.h"
+
+namespace lavender::render::testing {
+
+// An axis-aligned box with its base centred on the origin: 12 triangles.
+inline std::shared_ptr<const mesh::Mesh> box_mesh(double half_x, double half_y, double height,
+                                                  Eigen::Vector3f colour = {0.5f, 0.3f, 0.7f}) {
+  auto m = std::make_shared<mesh::Mesh>();
+  const float x = float(half_x), y = float(half_y), z = float(height);
+  // Four vertices per face so each face has its own normal.
+  auto face = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d) {
+    const Eigen::Vector3f n = (b - a).cross(c - a).normalized();
+    const auto base = static_cast<std::uint32_t>(m->positions.size());
+    for (const auto& p : {a, b, c, d}) m->positions.push_back(p), m->normals.push_back(n), m->colours.push_back(colour);
+    m->indices.insert(m->indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+  };
+  face({-x, -y, 0}, {-x, y, 0}, {x, y, 0}, {x, -y, 0});  // bottom
+  face({-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z});  // top
+  face({x, -y, 0}, {x, y, 0}, {x, y, z}, {x, -y, z});    // +x
+  face({-x, -y, 0}, {-x, -y, z}, {-x, y, z}, {-x, y, 0});// -x
+  face({-x, y, 0}, {-x, y, z}, {x, y, z}, {x, y, 0});    // +y
+  face({-x, -y, 0}, {x, -y, 0}, {x, -y, z}, {-x, -y, z});// -y
+  m->source = "box";
+  return m;
+}
+
+// Flat ground at z = 0 over [x0, x1] x [y0, y1], soil coloured.
+inline field::Field flat_field(double x0 = -5, double x1 = 45, double y0 = -20, double y1 = 20, double cell = 0.1) {
+  field::Field f;
+  f.name = "flat";
+  field::Terrain& t = f.terrain;
+  t.origin_x_m = x0;
+  t.origin_y_m = y0;
+  t.cell_m = cell;
+  t.nx = static_cast<int>(std::lround((x1 - x0) / cell)) + 1;
+  t.ny = static_cast<int>(std::lround((y1 - y0) / cell)) + 1;
+  t.height_m.assign(std::size_t(t.nx) * t.ny, 0.0f);
+  t.colour.assign(t.height_m.size(), Eigen::Vector3f(0.25f, 0.16f, 0.09f));
+  return f;
+}
+
+// Adds a model whose three levels are the given meshes; returns its index.
+inline int add_model(field::Field& f, ModelMeshes& meshes, field::InstanceKind kind,
+                     std::array<std::shared_ptr<const mesh::Mesh>, 3> lods) {
+  field::Model m;
+  m.name = "model_" + std::to_string(f.models.size());
+  m.kind = kind;
+  f.models.push_back(m);
+  meshes.push_back(lods);
+  return static_cast<int>(f.models.size()) - 1;
+}
+
+inline field::Instance instance(field::InstanceKind kind, int model, Eigen::Vector3d position, double yaw = 0,
+                                double scale = 1) {
+  field::Instance in;
+  in.kind = kind;
+  in.model = model;
+  in.position = position;
+  in.yaw_rad = yaw;
+  in.scale = scale;
+  return in;
+}
+
+}  // namespace lavender::render::testing
