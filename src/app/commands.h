@@ -23,5 +23,6 @@ int cmd_replay(const Argv& argv);
 int cmd_regress(const Argv& argv);
 int cmd_train(const Argv& argv);
 int cmd_eval_seg(const Argv& argv);
+int cmd_field(const Argv& argv);
 
 }  // namespace lavender::app

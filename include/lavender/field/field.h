@@ -76,6 +76,7 @@ struct Corridor {
   int right_row = 0;             // the row on the -y side
   geometry::Polyline2 centerline;// midway between the two rows, from row start to row end
   double free_width_m = 0;       // derived: pitch minus the two canopies' mean reach into it
+  double narrowest_free_width_m = 0;  // derived: the least free width at any station along the row (gaps aside)
 };
 
 struct Field {

@@ -1,0 +1,75 @@
+// lavender field WORLD --out DIR: generates a field and writes its ground
+// truth (field.json) and a top view (field.png) for people to check.
+#include <cstdio>
+#include <iostream>
+
+#include "args.h"
+#include "commands.h"
+#include "lavender/common/error.h"
+#include "lavender/config/visit.h"
+#include "lavender/field/field_io.h"
+#include "lavender/field/generator.h"
+#include "lavender/field/summary.h"
+#include "lavender/field/top_view.h"
+#include "lavender/io/files.h"
+#include "lavender/io/images.h"
+
+namespace lavender::app {
+namespace {
+
+std::uint64_t parse_seed(const std::string& text) {
+  std::size_t used = 0;
+  try {
+    if (!text.empty() && text[0] != '-') {
+      const unsigned long long x = std::stoull(text, &used);
+      if (used == text.size()) return x;
+    }
+  } catch (const std::exception&) {
+  }
+  throw InputError("--seed: must be a non-negative integer, got " + text);
+}
+
+// The assets beside the world's folder (worlds/../assets), else ./assets.
+std::filesystem::path default_assets(const std::filesystem::path& world) {
+  const auto beside = world.parent_path() / ".." / "assets";
+  if (std::filesystem::exists(beside / field::kManifestPath)) return beside.lexically_normal();
+  return "assets";
+}
+
+}  // namespace
+
+int cmd_field(const Argv& argv) {
+  ArgParser parser("field", "Generate a field from a world spec; write field.json (ground truth) and field.png (top view).");
+  parser.positional("WORLD", "world spec, e.g. worlds/tuscania_a.yaml")
+      .option("--out", "DIR", "folder for field.json and field.png (required)")
+      .option("--seed", "N", "generator seed (default 1)")
+      .option("--assets", "DIR", "assets folder with plants/models.yaml (default: WORLD/../../assets, else ./assets)")
+      .repeated("--set", "KEY=VALUE", "override a key of the world spec, e.g. rows.count=3");
+  const auto args = parser.parse(argv);
+  if (!args) return kExitOk;
+  const std::filesystem::path world = args->positional()[0];
+  const auto out = args->value("--out");
+  if (!out) throw InputError("lavender field: --out DIR is required");
+  const std::uint64_t seed = parse_seed(args->value_or("--seed", "1"));
+  const std::filesystem::path assets = args->value("--assets") ? std::filesystem::path(*args->value("--assets")) : default_assets(world);
+
+  // Everything is validated before anything is written.
+  const field::WorldSpec spec = field::load_world(world, args->values("--set"));
+  const field::ModelCatalog catalog = field::load_models(assets);
+  const field::Field f = field::generate_field(spec, seed, catalog);
+
+  const std::filesystem::path dir = *out;
+  io::write_file_atomic(dir / "field.json", field::field_json_text(f, assets, config::to_json(spec)));
+  io::write_bgr(dir / "field.png", field::draw_top_view(f));
+
+  const field::FieldSummary s = field::summarize(f);
+  std::printf("%s (seed %llu): %d rows x %.2f m, pitch %.2f m, %d plants (spacing %.3f m, %.1f %% missing), %d weeds\n",
+              f.name.c_str(), static_cast<unsigned long long>(seed), s.rows, s.row_length_m, f.row_pitch_m, s.plants,
+              s.mean_plant_spacing_m, 100 * s.missing_plant_share, s.weeds);
+  std::printf("free corridor width: %.3f m mean, %.3f m narrowest (canopy %.2f m, height %.2f m)\n", s.mean_free_width_m,
+              s.narrowest_free_width_m, s.mean_canopy_diameter_m, s.mean_plant_height_m);
+  std::printf("wrote %s and %s\n", (dir / "field.json").c_str(), (dir / "field.png").c_str());
+  return kExitOk;
+}
+
+}  // namespace lavender::app

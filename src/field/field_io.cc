@@ -1,0 +1,188 @@
+#include "lavender/field/field_io.h"
+
+#include <cmath>
+
+#include "lavender/common/error.h"
+#include "lavender/field/summary.h"
+#include "lavender/io/files.h"
+
+namespace lavender::field {
+namespace {
+
+constexpr const char* kFormat = "lavender.field/1";
+
+// Rounds every float in place to 1e-6: short lines, and no digits that only
+// say how a value was computed.
+void round_floats(nlohmann::json& j) {
+  if (j.is_number_float()) {
+    j = std::round(j.get<double>() * 1e6) / 1e6 + 0.0;  // + 0.0 turns -0 into 0
+  } else if (j.is_structured()) {
+    for (auto& child : j) round_floats(child);
+  }
+}
+
+nlohmann::json xy(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
+nlohmann::json polyline(const geometry::Polyline2& line) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : line.points()) out.push_back(xy(p));
+  return out;
+}
+
+const char* kind_name(InstanceKind k) { return k == InstanceKind::kWeed ? "weed" : "lavender"; }
+
+nlohmann::json instance(const Instance& p, const Field& f) {
+  return {{"model", p.model},
+          {"mesh", f.models[static_cast<std::size_t>(p.model)].name},
+          {"position", {p.position.x(), p.position.y(), p.position.z()}},
+          {"yaw_rad", p.yaw_rad},
+          {"scale", p.scale},
+          {"height_m", p.height_m},
+          {"canopy_radius_m", p.canopy_radius_m},
+          {"core_radius_m", p.core_radius_m},
+          {"tint", {p.tint.x(), p.tint.y(), p.tint.z()}},
+          {"row", p.row},
+          {"blocking", p.blocking}};
+}
+
+Eigen::Vector2d read_xy(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+
+geometry::Polyline2 read_polyline(const nlohmann::json& j) {
+  std::vector<Eigen::Vector2d> points;
+  for (const auto& p : j) points.push_back(read_xy(p));
+  return geometry::Polyline2(std::move(points));
+}
+
+Instance read_instance(const nlohmann::json& j, InstanceKind kind) {
+  Instance p;
+  p.kind = kind;
+  p.model = j.at("model").get<int>();
+  const auto& pos = j.at("position");
+  p.position = {pos.at(0).get<double>(), pos.at(1).get<double>(), pos.at(2).get<double>()};
+  p.yaw_rad = j.at("yaw_rad").get<double>();
+  p.scale = j.at("scale").get<double>();
+  p.height_m = j.at("height_m").get<double>();
+  p.canopy_radius_m = j.at("canopy_radius_m").get<double>();
+  p.core_radius_m = j.at("core_radius_m").get<double>();
+  const auto& t = j.at("tint");
+  p.tint = {t.at(0).get<float>(), t.at(1).get<float>(), t.at(2).get<float>()};
+  p.row = j.at("row").get<int>();
+  p.blocking = j.at("blocking").get<bool>();
+  return p;
+}
+
+}  // namespace
+
+nlohmann::json field_to_json(const Field& f, const std::filesystem::path& assets_dir, const nlohmann::json& world) {
+  nlohmann::json j;
+  j["format"] = kFormat;
+  j["name"] = f.name;
+  j["seed"] = f.seed;
+  j["row_pitch_m"] = f.row_pitch_m;
+  j["row_length_m"] = f.row_length_m;
+  j["headland_m"] = f.headland_m;
+  if (!world.is_null()) j["world"] = world;
+  j["summary"] = to_json(summarize(f));
+  const auto [lo, hi] = std::minmax_element(f.terrain.height_m.begin(), f.terrain.height_m.end());
+  j["terrain"] = {{"origin_x_m", f.terrain.origin_x_m}, {"origin_y_m", f.terrain.origin_y_m},
+                  {"cell_m", f.terrain.cell_m},         {"nx", f.terrain.nx},
+                  {"ny", f.terrain.ny},
+                  {"min_height_m", f.terrain.height_m.empty() ? 0.0 : static_cast<double>(*lo)},
+                  {"max_height_m", f.terrain.height_m.empty() ? 0.0 : static_cast<double>(*hi)}};
+  for (const auto& m : f.models) {
+    nlohmann::json lods = nlohmann::json::array();
+    for (const auto& l : m.lods) lods.push_back(l.lexically_relative(assets_dir).generic_string());
+    j["models"].push_back({{"name", m.name},
+                           {"kind", kind_name(m.kind)},
+                           {"lods", lods},
+                           {"height_m", m.height_m},
+                           {"canopy_radius_m", m.canopy_radius_m},
+                           {"core_radius_m", m.core_radius_m}});
+  }
+  for (const auto& r : f.rows) {
+    j["rows"].push_back({{"index", r.index},
+                         {"start", xy(r.line.points().front())},
+                         {"end", xy(r.line.points().back())},
+                         {"line", polyline(r.line)}});
+  }
+  j["corridors"] = nlohmann::json::array();
+  for (const auto& c : f.corridors) {
+    j["corridors"].push_back({{"index", c.index},
+                              {"left_row", c.left_row},
+                              {"right_row", c.right_row},
+                              {"free_width_m", c.free_width_m},
+                              {"narrowest_free_width_m", c.narrowest_free_width_m},
+                              {"start", xy(c.centerline.points().front())},
+                              {"end", xy(c.centerline.points().back())},
+                              {"centerline", polyline(c.centerline)}});
+  }
+  j["plants"] = nlohmann::json::array();
+  for (const auto& p : f.plants) j["plants"].push_back(instance(p, f));
+  j["weeds"] = nlohmann::json::array();
+  for (const auto& w : f.weeds) j["weeds"].push_back(instance(w, f));
+  round_floats(j);
+  return j;
+}
+
+std::string field_json_text(const Field& f, const std::filesystem::path& assets_dir, const nlohmann::json& world) {
+  return field_to_json(f, assets_dir, world).dump(1) + "\n";
+}
+
+Field read_field_json(const std::filesystem::path& file, const std::filesystem::path& assets_dir) {
+  const std::string text = io::read_file(file);
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.value("format", "") != kFormat) throw InputError(file.string() + ": format: must be " + kFormat);
+    Field f;
+    f.name = j.at("name").get<std::string>();
+    f.seed = j.at("seed").get<std::uint64_t>();
+    f.row_pitch_m = j.at("row_pitch_m").get<double>();
+    f.row_length_m = j.at("row_length_m").get<double>();
+    f.headland_m = j.at("headland_m").get<double>();
+    const auto& t = j.at("terrain");
+    f.terrain.origin_x_m = t.at("origin_x_m").get<double>();
+    f.terrain.origin_y_m = t.at("origin_y_m").get<double>();
+    f.terrain.cell_m = t.at("cell_m").get<double>();
+    f.terrain.nx = t.at("nx").get<int>();
+    f.terrain.ny = t.at("ny").get<int>();
+    for (const auto& m : j.at("models")) {
+      Model model;
+      model.name = m.at("name").get<std::string>();
+      model.kind = m.at("kind").get<std::string>() == "weed" ? InstanceKind::kWeed : InstanceKind::kLavender;
+      for (std::size_t l = 0; l < 3; ++l) model.lods[l] = assets_dir / m.at("lods").at(l).get<std::string>();
+      model.height_m = m.at("height_m").get<double>();
+      model.canopy_radius_m = m.at("canopy_radius_m").get<double>();
+      model.core_radius_m = m.at("core_radius_m").get<double>();
+      f.models.push_back(std::move(model));
+    }
+    for (const auto& r : j.at("rows")) f.rows.push_back({r.at("index").get<int>(), read_polyline(r.at("line"))});
+    for (const auto& c : j.at("corridors")) {
+      Corridor corridor;
+      corridor.index = c.at("index").get<int>();
+      corridor.left_row = c.at("left_row").get<int>();
+      corridor.right_row = c.at("right_row").get<int>();
+      corridor.free_width_m = c.at("free_width_m").get<double>();
+      corridor.narrowest_free_width_m = c.at("narrowest_free_width_m").get<double>();
+      corridor.centerline = read_polyline(c.at("centerline"));
+      f.corridors.push_back(std::move(corridor));
+    }
+    const auto models = static_cast<int>(f.models.size());
+    for (const auto* key : {"plants", "weeds"}) {
+      const InstanceKind kind = std::string(key) == "weeds" ? InstanceKind::kWeed : InstanceKind::kLavender;
+      for (const auto& p : j.at(key)) {
+        Instance instance = read_instance(p, kind);
+        if (instance.model < 0 || instance.model >= models) {
+          throw InputError(file.string() + ": " + key + ": model index out of range, got " + std::to_string(instance.model));
+        }
+        (kind == InstanceKind::kWeed ? f.weeds : f.plants).push_back(instance);
+      }
+    }
+    return f;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not a valid field.json (" + e.what() + ")");
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file.string() + ": not a valid field.json (" + e.what() + ")");
+  }
+}
+
+}  // namespace lavender::field

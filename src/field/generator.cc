@@ -1,0 +1,222 @@
+#include "lavender/field/generator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "lavender/common/error.h"
+#include "lavender/common/rng.h"
+#include "row_frame.h"
+#include "terrain.h"
+
+namespace lavender::field {
+namespace {
+
+using detail::RowFrame;
+
+// Where a plant sits relative to its row, for the corridor widths.
+struct Placed {
+  double u;       // along row 0's line
+  double lateral; // to the left of its row line
+  double canopy;  // radius
+};
+
+std::vector<int> models_of(const ModelCatalog& catalog, const std::string& group, const std::string& why) {
+  std::vector<int> ids = catalog.in_group(group);
+  if (ids.empty()) {
+    throw InputError((catalog.assets_dir / kManifestPath).string() + ": has no model of group " + group + ", needed by " + why);
+  }
+  return ids;
+}
+
+Eigen::Vector2d left_normal(const Eigen::Vector2d& t) { return {-t.y(), t.x()}; }
+
+// Scale draw: mean `mean`, relative sd `sd`, clamped at 3 sd.
+double draw_scale(Rng& rng, double mean, double sd) {
+  return mean * std::clamp(rng.normal(1, sd), 1 - 3 * sd, 1 + 3 * sd);
+}
+
+// Free width at stations every 2 cm: pitch minus how far each bounding row's
+// canopies reach into the corridor at that station.
+double narrowest_free_width(const std::vector<Placed>& right, const std::vector<Placed>& left, double pitch, double length) {
+  const auto reach = [](const std::vector<Placed>& row, double u, double side) {
+    double best = 0;
+    // Rows are sorted by u and canopies are < 1 m: a window of a metre suffices.
+    auto it = std::lower_bound(row.begin(), row.end(), u - 1.0, [](const Placed& p, double x) { return p.u < x; });
+    for (; it != row.end() && it->u <= u + 1.0; ++it) {
+      const double du = std::abs(it->u - u);
+      if (du < it->canopy) best = std::max(best, side * it->lateral + std::sqrt(it->canopy * it->canopy - du * du));
+    }
+    return best;
+  };
+  double narrowest = pitch;
+  for (double u = 0; u <= length; u += 0.02) {
+    narrowest = std::min(narrowest, pitch - reach(right, u, +1) - reach(left, u, -1));
+  }
+  return narrowest;
+}
+
+double mean_reach(const std::vector<Placed>& row, double side) {
+  if (row.empty()) return 0;
+  double sum = 0;
+  for (const auto& p : row) sum += p.canopy + side * p.lateral;
+  return sum / static_cast<double>(row.size());
+}
+
+}  // namespace
+
+Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatalog& catalog) {
+  const RowsSpec& rs = spec.rows;
+  const RowFrame frame(rs);
+  const Rng root(seed);
+
+  Field f;
+  f.seed = seed;
+  f.name = spec.name;
+  f.row_pitch_m = rs.pitch_m;
+  f.row_length_m = rs.length_m;
+  f.headland_m = rs.headland_m;
+  f.models = catalog.models;
+
+  const std::vector<int> lavender = models_of(catalog, spec.plants.growth_stage, "plants.growth_stage");
+  // The spec was checked against the nominal stage sizes; this checks the real models.
+  double widest = 0;
+  for (int m : lavender) widest = std::max(widest, 2 * f.models[m].canopy_radius_m);
+  widest *= spec.plants.size_scale * (1 + 3 * spec.plants.size_sd);
+  if (widest >= rs.pitch_m) {
+    std::ostringstream msg;
+    msg << spec.source << ": rows.pitch_m: must be wider than the widest " << spec.plants.growth_stage
+        << " canopy of the models (" << widest << " m), got " << rs.pitch_m;
+    throw InputError(msg.str());
+  }
+
+  for (int r = 0; r < rs.count; ++r) f.rows.push_back({r, geometry::Polyline2(frame.line(r * rs.pitch_m))});
+  for (int c = 0; c + 1 < rs.count; ++c) {
+    Corridor corridor;
+    corridor.index = c;
+    corridor.right_row = c;
+    corridor.left_row = c + 1;
+    corridor.centerline = geometry::Polyline2(frame.line((c + 0.5) * rs.pitch_m));
+    f.corridors.push_back(std::move(corridor));
+  }
+
+  // The terrain covers the rows, a pitch beside the outer ones and the headlands.
+  Eigen::AlignedBox2d box;
+  for (const auto& row : f.rows) {
+    for (const auto& p : row.line.points()) box.extend(p);
+  }
+  const Eigen::Vector2d pad(rs.headland_m, rs.pitch_m);
+  box = Eigen::AlignedBox2d(box.min() - pad, box.max() + pad);
+  box.extend(Eigen::Vector2d(frame.point(-rs.headland_m, -rs.pitch_m)));
+  box.extend(Eigen::Vector2d(frame.point(-rs.headland_m, rs.count * rs.pitch_m)));
+  box.extend(Eigen::Vector2d(frame.point(rs.length_m + rs.headland_m, -rs.pitch_m)));
+  box.extend(Eigen::Vector2d(frame.point(rs.length_m + rs.headland_m, rs.count * rs.pitch_m)));
+  f.terrain = detail::make_terrain(spec, frame, box, root);
+
+  // Plants: slots every plant_spacing_m along each row line, centred on it.
+  std::vector<std::vector<Placed>> placed(static_cast<std::size_t>(rs.count));
+  const Rng plants_rng = root.stream("plants");
+  for (int r = 0; r < rs.count; ++r) {
+    Rng rng = plants_rng.stream("row " + std::to_string(r));
+    const geometry::Polyline2& line = f.rows[r].line;
+    const double length = line.length();
+    const int slots = static_cast<int>(std::floor(length / rs.plant_spacing_m + 1e-9));
+    const double first = (length - (slots - 1) * rs.plant_spacing_m) / 2;
+    int skip = 0;
+    for (int k = 0; k < slots; ++k) {
+      // Every slot draws the same numbers, placed or not, so a gap never
+      // shifts the plants after it.
+      const bool gap_starts = rng.bernoulli(rs.gap_probability);
+      const double along = rng.normal(0, rs.jitter_m), across = rng.normal(0, rs.jitter_m);
+      const int variant = rng.uniform_int(0, static_cast<int>(lavender.size()) - 1);
+      const double yaw = rng.uniform(-M_PI, M_PI);
+      const double scale = draw_scale(rng, spec.plants.size_scale, spec.plants.size_sd);
+      const double brightness = rng.normal(0, spec.plants.tint_sd), hue = rng.normal(0, spec.plants.tint_sd / 2);
+      if (skip > 0) {
+        --skip;
+        continue;
+      }
+      if (gap_starts) {
+        skip = rs.gap_length_plants - 1;
+        continue;
+      }
+      const double s = first + k * rs.plant_spacing_m + along;
+      const Eigen::Vector2d xy = line.point_at(s) + across * left_normal(line.tangent_at(s));
+      const Model& model = f.models[lavender[variant]];
+      Instance p;
+      p.kind = InstanceKind::kLavender;
+      p.model = lavender[variant];
+      p.position = {xy.x(), xy.y(), f.terrain.height_at(xy.x(), xy.y())};
+      p.yaw_rad = yaw;
+      p.scale = scale;
+      p.height_m = model.height_m * scale;
+      p.canopy_radius_m = model.canopy_radius_m * scale;
+      p.core_radius_m = model.core_radius_m * scale;
+      // Flower colour varies in brightness and between blue and red violet.
+      const auto channel = [](double x) { return static_cast<float>(std::clamp(1 + x, 0.6, 1.4)); };
+      p.tint = {channel(brightness + hue), channel(brightness), channel(brightness - hue)};
+      p.row = r;
+      p.blocking = true;
+      f.plants.push_back(p);
+      placed[r].push_back({s * rs.length_m / length, across, p.canopy_radius_m});
+    }
+  }
+
+  for (auto& corridor : f.corridors) {
+    const auto& right = placed[corridor.right_row];
+    const auto& left = placed[corridor.left_row];
+    corridor.free_width_m = rs.pitch_m - mean_reach(right, +1) - mean_reach(left, -1);
+    corridor.narrowest_free_width_m = narrowest_free_width(right, left, rs.pitch_m, rs.length_m);
+  }
+
+  // Weeds: uniform over the chosen part of the rows' area, in row coordinates.
+  const WeedsSpec& ws = spec.weeds;
+  if (ws.density_per_m2 > 0) {
+    double reach = 0;  // mean canopy radius: where "rows" ends and "corridor" begins
+    for (int m : lavender) reach += f.models[m].canopy_radius_m;
+    reach = std::min(reach / static_cast<double>(lavender.size()) * spec.plants.size_scale, rs.pitch_m / 2);
+    const double band = ws.where == "rows" ? 2 * reach : ws.where == "corridor" ? rs.pitch_m - 2 * reach : rs.pitch_m;
+    const auto count = static_cast<long>(std::llround(ws.density_per_m2 * rs.length_m * rs.count * band));
+    const std::vector<int> grass = models_of(catalog, "grass", "weeds.grass_share");
+    const std::vector<int> broadleaf = models_of(catalog, "broadleaf", "weeds.grass_share");
+    Rng rng = root.stream("weeds");
+    for (long w = 0; w < count; ++w) {
+      double u = 0, v = 0, across = 0;
+      int nearest = 0;
+      for (int attempt = 0; attempt < 1000; ++attempt) {
+        u = rng.uniform(0, rs.length_m);
+        v = rng.uniform(-rs.pitch_m / 2, (rs.count - 0.5) * rs.pitch_m);
+        nearest = std::clamp(static_cast<int>(std::lround(v / rs.pitch_m)), 0, rs.count - 1);
+        across = std::abs(v - nearest * rs.pitch_m);
+        if (ws.where == "both" || (ws.where == "rows") == (across <= reach)) break;
+      }
+      const bool is_grass = rng.bernoulli(ws.grass_share);
+      const std::vector<int>& group = is_grass ? grass : broadleaf;
+      const int id = group[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(group.size()) - 1))];
+      const Model& model = f.models[id];
+      const double height = rng.uniform(ws.min_height_m, ws.max_height_m);
+      const Eigen::Vector2d xy = frame.point(u, v);
+      Instance p;
+      p.kind = InstanceKind::kWeed;
+      p.model = id;
+      p.position = {xy.x(), xy.y(), f.terrain.height_at(xy.x(), xy.y())};
+      p.yaw_rad = rng.uniform(-M_PI, M_PI);
+      p.scale = height / model.height_m;
+      p.height_m = height;
+      p.canopy_radius_m = model.canopy_radius_m * p.scale;
+      p.core_radius_m = model.core_radius_m * p.scale;
+      const float tone = static_cast<float>(std::clamp(rng.normal(1, 0.08), 0.7, 1.3));
+      p.tint = {tone, tone, tone};
+      p.row = across <= reach ? nearest : -1;
+      p.blocking = ws.blocking;
+      f.weeds.push_back(p);
+    }
+  }
+  return f;
+}
+
+Field generate_field(const WorldSpec& spec, std::uint64_t seed, const std::filesystem::path& assets_dir) {
+  return generate_field(spec, seed, load_models(assets_dir));
+}
+
+}  // namespace lavender::field

@@ -1,0 +1,84 @@
+#include "lavender/mesh/mesh.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "lavender/common/error.h"
+
+namespace lavender::mesh {
+
+Eigen::AlignedBox3f Mesh::bounds() const {
+  Eigen::AlignedBox3f box;
+  for (const auto& p : positions) box.extend(p);
+  return box;
+}
+
+namespace {
+
+Eigen::Vector3f material_colour(const aiScene& scene, const aiMesh& m, const Eigen::Vector3f& fallback) {
+  if (m.mMaterialIndex >= scene.mNumMaterials) return fallback;
+  aiColor4D diffuse;
+  if (scene.mMaterials[m.mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) != AI_SUCCESS) return fallback;
+  return {diffuse.r, diffuse.g, diffuse.b};
+}
+
+// Appends the triangles of `node` and its children, with the transforms from
+// the root applied (normals by the inverse transpose).
+void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+                 const LoadOptions& options, Mesh& out) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  aiMatrix3x3 normal_transform(transform);
+  normal_transform.Inverse().Transpose();
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    const aiMesh& m = *scene.mMeshes[node.mMeshes[k]];
+    if ((m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;  // points and lines
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    const Eigen::Vector3f flat = material_colour(scene, m, options.default_colour);
+    for (unsigned i = 0; i < m.mNumVertices; ++i) {
+      const aiVector3D p = transform * m.mVertices[i];
+      out.positions.emplace_back(p.x * options.scale, p.y * options.scale, p.z * options.scale);
+      aiVector3D n = m.HasNormals() ? normal_transform * m.mNormals[i] : aiVector3D(0, 0, 1);
+      if (n.SquareLength() > 0) n.Normalize();
+      out.normals.emplace_back(n.x, n.y, n.z);
+      if (m.HasVertexColors(0)) {
+        const aiColor4D& c = m.mColors[0][i];
+        out.colours.emplace_back(c.r, c.g, c.b);
+      } else {
+        out.colours.push_back(flat);
+      }
+    }
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const aiFace& face = m.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // degenerate leftovers of triangulation
+      for (unsigned j = 0; j < 3; ++j) out.indices.push_back(base + face.mIndices[j]);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) append_node(scene, *node.mChildren[c], transform, options, out);
+}
+
+}  // namespace
+
+Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
+  const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such mesh file");
+  if (!(options.scale > 0)) throw InputError(name + ": mesh scale must be > 0");
+  Assimp::Importer importer;
+  // Smooth normals with joined vertices: flat normals would split every
+  // vertex (FINDINGS.md: 3x the vertices). Lines and points are dropped.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(
+      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
+                aiProcess_SortByPType | aiProcess_FindDegenerates);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw InputError(name + ": cannot be read as a mesh (" + importer.GetErrorString() + ")");
+  }
+  Mesh out;
+  out.source = name;
+  append_node(*scene, *scene->mRootNode, aiMatrix4x4(), options, out);
+  if (out.indices.empty()) throw InputError(name + ": holds no triangles");
+  return out;
+}
+
+}  // namespace lavender::mesh

@@ -1,0 +1,147 @@
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "lavender/common/error.h"
+#include "lavender/field/models.h"
+#include "lavender/mesh/mesh.h"
+#include "lavender/mesh/ply.h"
+
+namespace fs = std::filesystem;
+using lavender::InputError;
+using lavender::mesh::load_mesh;
+using lavender::mesh::Mesh;
+
+namespace {
+
+const fs::path kAssets = fs::path(LAVENDER_SOURCE_DIR) / "assets";
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("lavender_mesh_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+bool is_mesh_file(const fs::path& p) {
+  const std::string ext = p.extension().string();
+  return ext == ".ply" || ext == ".obj" || ext == ".dae" || ext == ".stl" || ext == ".gltf" || ext == ".glb";
+}
+
+}  // namespace
+
+TEST(Ply, RoundTripsThroughAssimp) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.colours = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.5f, 0.5f, 0.5f}};
+  m.indices = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  const fs::path file = temp_dir("ply") / "tetra.ply";
+  lavender::mesh::write_ply(file, m, "test");
+  const Mesh back = load_mesh(file);
+  EXPECT_EQ(back.triangle_count(), 4u);
+  ASSERT_EQ(back.positions.size(), 4u);  // joined vertices: none duplicated
+  ASSERT_EQ(back.colours.size(), 4u);
+  ASSERT_EQ(back.normals.size(), 4u);
+  // Assimp may reorder vertices; match each by position. Colours pass
+  // through 8 bits, so they agree within half a step.
+  for (std::size_t i = 0; i < 4; ++i) {
+    std::size_t j = 0;
+    while (j < 4 && (back.positions[j] - m.positions[i]).norm() > 0) ++j;
+    ASSERT_LT(j, 4u) << "vertex " << i << " lost";
+    EXPECT_LT((back.colours[j] - m.colours[i]).cwiseAbs().maxCoeff(), 0.5f / 255 + 1e-6f);
+    EXPECT_NEAR(back.normals[j].norm(), 1.0f, 1e-5f);
+  }
+  EXPECT_TRUE(back.bounds().isApprox(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1))));
+}
+
+TEST(LoadMesh, ScalesPositions) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1000, 0, 0}, {0, 1000, 0}};
+  m.indices = {0, 1, 2};
+  const fs::path file = temp_dir("scale") / "mm.ply";
+  lavender::mesh::write_ply(file, m);
+  lavender::mesh::LoadOptions options;
+  options.scale = 0.001f;
+  EXPECT_FLOAT_EQ(load_mesh(file, options).bounds().max().x(), 1.0f);
+}
+
+TEST(LoadMesh, BadFilesAreInputErrorsNamingTheFile) {
+  const fs::path dir = temp_dir("bad");
+  std::ofstream(dir / "garbage.ply") << "ply\nthis is not a mesh\n";
+  std::ofstream(dir / "empty.obj") << "# no faces\nv 0 0 0\n";
+  for (const char* name : {"missing.ply", "garbage.ply", "empty.obj"}) {
+    SCOPED_TRACE(name);
+    EXPECT_THROW(
+        try { load_mesh(dir / name); } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+          throw;
+        },
+        InputError);
+  }
+}
+
+TEST(Assets, EveryMeshLoadsWithinItsTriangleBudget) {
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(kAssets)) {
+    if (!entry.is_regular_file() || !is_mesh_file(entry.path())) continue;
+    SCOPED_TRACE(entry.path().string());
+    const Mesh m = load_mesh(entry.path());
+    ++files;
+    EXPECT_GT(m.triangle_count(), 0u);
+    EXPECT_EQ(m.colours.size(), m.positions.size());
+    // The level-of-detail budgets, by the file's _lodN suffix.
+    const std::string stem = entry.path().stem().string();
+    constexpr std::size_t kBudget[3] = {2000, 500, 120};
+    for (int lod = 0; lod < 3; ++lod) {
+      if (stem.ends_with("_lod" + std::to_string(lod))) {
+        EXPECT_LE(m.triangle_count(), kBudget[lod]);
+      }
+    }
+  }
+  EXPECT_GE(files, 39);  // 13 plant and weed models x 3 LODs, and whatever others add
+}
+
+TEST(Assets, ManifestMatchesTheMeshes) {
+  const auto catalog = lavender::field::load_models(kAssets);
+  ASSERT_GE(catalog.models.size(), 13u);
+  for (const auto& model : catalog.models) {
+    SCOPED_TRACE(model.name);
+    const Mesh fine = load_mesh(model.lods[0]);
+    float radius = 0;
+    for (const auto& p : fine.positions) radius = std::max(radius, p.head<2>().norm());
+    // The manifest rounds to 0.1 mm.
+    EXPECT_NEAR(fine.bounds().max().z(), model.height_m, 1e-4);
+    EXPECT_NEAR(radius, model.canopy_radius_m, 1e-4);
+    EXPECT_NEAR(fine.bounds().min().z(), 0.0, 1e-6);  // stands on its base
+    EXPECT_LT(model.core_radius_m, model.canopy_radius_m);
+    // Coarser levels stay within the fine one's outline (5 % slack for their thicker spikes).
+    for (int lod = 1; lod < 3; ++lod) {
+      const Mesh m = load_mesh(model.lods[lod]);
+      EXPECT_LT(m.triangle_count(), fine.triangle_count());
+      EXPECT_LE(m.bounds().max().z(), model.height_m * 1.05);
+    }
+  }
+}
+
+TEST(Testdata, RealObjAndColladaFilesLoad) {
+  const fs::path data(LAVENDER_TESTDATA_DIR);
+  if (!fs::exists(data)) GTEST_SKIP() << "no test data at " << data << ": skipping the real OBJ and Collada files";
+  const fs::path files[] = {data / "cropcraft/maize/maize_medium.obj", data / "cropcraft/polygonum/polygonum_01.obj",
+                            data / "husky-description-meshes/base_link.dae", data / "husky-description-meshes/wheel.dae"};
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    if (!fs::exists(file)) {
+      ADD_FAILURE() << "expected test file missing";
+      continue;
+    }
+    const Mesh m = load_mesh(file);
+    const Eigen::Vector3f size = m.bounds().sizes();
+    std::cout << "[ mesh     ] " << file.lexically_relative(data).string() << ": " << m.triangle_count() << " triangles, "
+              << m.positions.size() << " vertices, size " << size.x() << " x " << size.y() << " x " << size.z() << "\n";
+    EXPECT_GT(m.triangle_count(), 0u);
+    EXPECT_EQ(m.normals.size(), m.positions.size());
+    EXPECT_LT(size.maxCoeff(), 5.0f);  // metres: a plant or a robot part, so unit scaling happened
+  }
+}

@@ -1,0 +1,2 @@
+add_executable(lavender-meshgen meshgen.cc)
+target_link_libraries(lavender-meshgen PRIVATE lavender_mesh lavender_field lavender_io lavender_common)
