@@ -68,6 +68,9 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   // Smooth normals with joined vertices: flat normals would split every
   // vertex (FINDINGS.md: 3x the vertices). Lines and points are dropped.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // Assimp turns a Z_UP Collada file into its own y-up convention; the
+  // project is z-up (REP-103), so keep the file's axes as they are.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                 aiProcess_SortByPType | aiProcess_FindDegenerates);

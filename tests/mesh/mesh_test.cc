@@ -144,4 +144,8 @@ TEST(Testdata, RealObjAndColladaFilesLoad) {
     EXPECT_EQ(m.normals.size(), m.positions.size());
     EXPECT_LT(size.maxCoeff(), 5.0f);  // metres: a plant or a robot part, so unit scaling happened
   }
+  // The Husky's body is z-up in its Z_UP file: 0.81 m long, 0.57 m wide, 0.23 m tall
+  // (assimp would otherwise rotate it to y-up).
+  const Eigen::Vector3f body = load_mesh(data / "husky-description-meshes/base_link.dae").bounds().sizes();
+  EXPECT_LT(body.z(), body.y());
 }
