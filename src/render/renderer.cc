@@ -18,7 +18,7 @@ namespace lavender::render {
 
 namespace {
 
-constexpr int kLevels = 3;            // plant levels of detail
+constexpr int kLevels = 4;            // plant levels of detail: the model's three, and a far blob made here
 constexpr int kChunkCells = 16;       // terrain chunk side, in cells
 constexpr int kTerrainLevels = 5;     // strides 1, 2, 4, 8, 16
 constexpr double kDegToRad = M_PI / 180.0;
@@ -148,6 +148,72 @@ Eigen::Matrix4d orthographic(double half, double near, double far) {
   return p;
 }
 
+// The far level: a 25-triangle lathe around the coarse mesh (rings at half
+// and 85 % of its height and an apex), each ring as wide and coloured as the
+// mesh's vertices at that height. Beyond about 14 m a plant covers a few
+// pixels at 224 x 224, where the coarse mesh's 100 triangles cost four times
+// as much for the same pixels; its silhouette is the plant's, give or take
+// a pixel.
+mesh::Mesh far_mesh(const mesh::Mesh& coarse) {
+  constexpr int kSegments = 5;
+  Eigen::AlignedBox3f box;
+  for (const auto& p : coarse.positions) box.extend(p);
+  const Eigen::Vector2f c = box.center().head<2>();
+  const float z0 = box.min().z(), h = box.max().z() - z0;
+  const std::array<float, 4> heights = {0.0f, 0.5f, 0.85f, 1.0f};  // of h; the last is the apex
+  std::array<float, 4> radius{};
+  std::array<Eigen::Vector3f, 4> colour;
+  std::array<int, 4> count{};
+  colour.fill(Eigen::Vector3f::Zero());
+  for (std::size_t i = 0; i < coarse.positions.size(); ++i) {
+    const Eigen::Vector3f& p = coarse.positions[i];
+    const float t = h > 0 ? (p.z() - z0) / h : 0.0f;
+    // The nearest ring takes the vertex's colour and reach.
+    std::size_t ring = 0;
+    for (std::size_t r = 1; r < heights.size(); ++r) {
+      if (std::abs(t - heights[r]) < std::abs(t - heights[ring])) ring = r;
+    }
+    radius[ring] = std::max(radius[ring], (p.head<2>() - c).norm());
+    colour[ring] += i < coarse.colours.size() ? coarse.colours[i] : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
+    ++count[ring];
+  }
+  for (std::size_t r = 0; r < heights.size(); ++r) {
+    colour[r] = count[r] > 0 ? Eigen::Vector3f(colour[r] / float(count[r])) : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
+  }
+  // A ring no vertex came near takes its neighbours' size and colour.
+  for (std::size_t r = 0; r < heights.size(); ++r) {
+    if (count[r] > 0) continue;
+    const std::size_t n = r > 0 ? r - 1 : r + 1;
+    radius[r] = radius[n];
+    colour[r] = colour[n];
+  }
+  mesh::Mesh m;
+  m.source = coarse.source + " (far level)";
+  for (std::size_t r = 0; r + 1 < heights.size(); ++r) {
+    for (int k = 0; k < kSegments; ++k) {
+      const float a = float(2 * M_PI) * float(k) / kSegments;
+      m.positions.emplace_back(c.x() + radius[r] * std::cos(a), c.y() + radius[r] * std::sin(a), z0 + heights[r] * h);
+      m.normals.push_back(Eigen::Vector3f(std::cos(a), std::sin(a), 0.3f * float(r)).normalized());
+      m.colours.push_back(colour[r]);
+    }
+  }
+  const auto apex = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.emplace_back(c.x(), c.y(), z0 + h);
+  m.normals.emplace_back(0.0f, 0.0f, 1.0f);
+  m.colours.push_back(colour[3]);
+  for (std::uint32_t r = 0; r + 2 < heights.size(); ++r) {
+    for (std::uint32_t k = 0; k < kSegments; ++k) {
+      const std::uint32_t a = r * kSegments + k, b = r * kSegments + (k + 1) % kSegments;
+      m.indices.insert(m.indices.end(), {a, b, b + kSegments, a, b + kSegments, a + kSegments});
+    }
+  }
+  const std::uint32_t top = 2 * kSegments;
+  for (std::uint32_t k = 0; k < kSegments; ++k) {
+    m.indices.insert(m.indices.end(), {top + k, top + (k + 1) % kSegments, apex});
+  }
+  return m;
+}
+
 }  // namespace
 
 struct Renderer::Gl {
@@ -243,7 +309,7 @@ struct Renderer::Gl {
   // Fills `draws` with the instances that pass `planes`, each at its level.
   void collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale, bool for_shadow,
                double shadow_reach, const std::array<Plane, 6>* camera_planes, std::vector<Draw>& out,
-               std::array<int, 3>* level_counts);
+               std::array<int, 4>* level_counts);
   std::int64_t draw(const Draw& d);  // returns the triangles drawn
 };
 
@@ -343,16 +409,20 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
     Eigen::AlignedBox3d box;
     for (const auto& p : model_meshes[m][0]->positions) box.extend(p.cast<double>());
     centres[m] = box.center();
-    for (int l = 0; l < kLevels; ++l) {
-      const mesh::Mesh* mesh = model_meshes[m][l] ? model_meshes[m][l].get() : nullptr;
+    const mesh::Mesh* coarsest = nullptr;
+    for (int l = 0; l < kLevels - 1; ++l) {
+      const mesh::Mesh* mesh = model_meshes[m][std::size_t(l)] ? model_meshes[m][std::size_t(l)].get() : nullptr;
       if (mesh == nullptr) {
-        model.mesh[l] = model.mesh[l - 1];
+        model.mesh[std::size_t(l)] = model.mesh[std::size_t(l - 1)];
         continue;
       }
       for (const auto& p : mesh->positions) radii[m] = std::max(radii[m], (p.cast<double>() - centres[m]).norm());
-      model.mesh[l] = upload_mesh(*mesh);
+      model.mesh[std::size_t(l)] = upload_mesh(*mesh);
       mesh_label.push_back(model.label);
+      coarsest = mesh;
     }
+    model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest));
+    mesh_label.push_back(model.label);
     models.push_back(model);
   }
   auto add = [&](const field::Instance& in) {
@@ -538,9 +608,10 @@ void Renderer::Gl::ensure_shadow_map() {
 
 void Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale,
                            bool for_shadow, double shadow_reach, const std::array<Plane, 6>* camera_planes,
-                           std::vector<Draw>& out, std::array<int, 3>* level_counts) {
+                           std::vector<Draw>& out, std::array<int, 4>* level_counts) {
   for (auto& b : buckets) b.clear();
-  const double medium = params.lod_medium_m * lod_scale, coarse = params.lod_coarse_m * lod_scale;
+  const double medium = params.lod_medium_m * lod_scale, coarse = params.lod_coarse_m * lod_scale,
+               far = params.lod_far_m * lod_scale;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const InstanceStatic& s = instances[i];
     if (!sphere_visible(planes, s.centre, s.radius)) continue;
@@ -549,9 +620,12 @@ void Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vect
       continue;
     }
     const double d = (s.base - eye).norm();
-    // Shadows use the coarse mesh: at a centimetre per shadow-map texel the
-    // difference does not show, and it keeps the second pass cheap.
-    const int level = for_shadow ? kLevels - 1 : (d < medium ? 0 : d < coarse ? 1 : 2);
+    int level = d < medium ? 0 : d < coarse ? 1 : d < far ? 2 : 3;
+    // Casters one level coarser than they are seen: a shadow's outline on
+    // foliage and soil does not show the difference, and the second pass
+    // stays cheap.
+    const int shadow_level = std::max(level + 1, 2);
+    if (for_shadow) level = std::min(shadow_level, kLevels - 1);
     buckets[std::size_t(models[std::size_t(s.model)].mesh[std::size_t(level)])].emplace_back(d, static_cast<int>(i));
     if (level_counts != nullptr) ++(*level_counts)[std::size_t(level)];
   }
@@ -600,8 +674,10 @@ Renderer::Renderer(const field::Field& field, const ModelMeshes& meshes, const R
                    DeviceChoice device)
     : context_(std::make_unique<EglContext>(device)), gl_(std::make_unique<Gl>()) {
   gl_->params = params;
-  if (params.lod_coarse_m < params.lod_medium_m) {
-    throw InputError("render.lod_coarse_m: must be >= render.lod_medium_m, got " + std::to_string(params.lod_coarse_m));
+  if (params.lod_coarse_m < params.lod_medium_m || params.lod_far_m < params.lod_coarse_m) {
+    throw InputError("render: lod_medium_m <= lod_coarse_m <= lod_far_m must hold, got " +
+                     std::to_string(params.lod_medium_m) + ", " + std::to_string(params.lod_coarse_m) + ", " +
+                     std::to_string(params.lod_far_m));
   }
   gl_->build_programs();
   gl_->upload_models(field, meshes);

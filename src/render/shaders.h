@@ -8,8 +8,9 @@ namespace lavender::render::shaders {
 //
 // Lit per vertex, shadow look-up included: on llvmpipe the fragment shader
 // runs for every covered pixel of every layer of foliage, and moving the
-// lighting out of it halved the frame time. Both sides of a surface are lit
-// (foliage is two-sided) and the fragment shader picks the one it sees.
+// lighting out of it, and keeping one varying, makes each of the many small
+// foliage triangles cheaper. Foliage is two-sided: a normal facing away from
+// the camera is turned towards it.
 inline constexpr const char* kSceneVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -29,11 +30,14 @@ uniform float u_exposure;
 uniform int u_use_shadow;
 uniform float u_shadow_bias;    // in shadow-map depth units
 uniform sampler2DShadow u_shadow;
-out vec3 v_front;               // sRGB-encoded colour of the side the normal faces
-out vec3 v_back;                // and of the other side
+out vec3 v_colour;              // sRGB-encoded
 vec3 encode_srgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+// Meshes and soil come with display (sRGB) colours, as people pick them.
+vec3 decode_srgb(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
 }
 vec3 shade(vec3 n, vec3 albedo, float lit, float haze) {
   float direct = max(dot(n, u_sun_dir), 0.0) * lit;
@@ -56,21 +60,19 @@ void main() {
   }
   // Aerial haze, so that the far rows fade as they do outdoors.
   float haze = 1.0 - exp(-distance(world, u_camera) / 250.0);
-  vec3 albedo = a_colour * i_tint.rgb;
-  v_front = shade(n, albedo, lit, haze);
-  v_back = shade(-n, albedo, lit, haze);
+  if (dot(n, u_camera - world) < 0.0) n = -n;
+  v_colour = shade(n, decode_srgb(a_colour) * i_tint.rgb, lit, haze);
   gl_Position = u_view_proj * vec4(world, 1.0);
 }
 )";
 
 inline constexpr const char* kSceneFragment = R"(#version 330 core
-in vec3 v_front;
-in vec3 v_back;
+in vec3 v_colour;
 uniform uint u_label;
 layout(location = 0) out vec4 o_colour;
 layout(location = 1) out uint o_label;
 void main() {
-  o_colour = vec4(gl_FrontFacing ? v_front : v_back, 1.0);
+  o_colour = vec4(v_colour, 1.0);
   o_label = u_label;
 }
 )";

@@ -211,14 +211,18 @@ TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
     return std::shared_ptr<const mesh::Mesh>(m);
   };
   const int model = add_model(field, meshes, field::InstanceKind::kLavender, {boxes(3), boxes(2), boxes(1)});
-  for (double x : {2.5, 8.0, 20.0}) field.plants.push_back(instance(field::InstanceKind::kLavender, model, {x, 0, 0}));
+  for (double x : {2.5, 5.0, 10.0, 20.0}) {
+    field.plants.push_back(instance(field::InstanceKind::kLavender, model, {x, 0, 0}));
+  }
   field.plants.push_back(instance(field::InstanceKind::kLavender, model, {-3.0, 0, 0}));  // behind
-  Renderer renderer(field, meshes);  // levels change at 5 m and 12 m
+  Renderer renderer(field, meshes);  // levels change at 3, 7 and 14 m
   renderer.render_from_base(Eigen::Isometry3d::Identity(), CameraParams{}, LightingParams{}.at(0), 1);
   const RenderStats& s = renderer.last_stats();
-  EXPECT_EQ(s.instances_drawn, 3);
+  EXPECT_EQ(s.instances_drawn, 4);
   EXPECT_EQ(s.instances_culled, 1);
-  EXPECT_EQ(s.triangles - s.terrain_triangles, 36 + 24 + 12);
+  // The far level is the renderer's own 25-triangle lathe.
+  EXPECT_EQ(s.triangles - s.terrain_triangles, 36 + 24 + 12 + 25);
+  EXPECT_EQ(s.instances_per_level, (std::array<int, 4>{1, 1, 1, 1}));
   EXPECT_GT(s.terrain_triangles, 0);
 }
 

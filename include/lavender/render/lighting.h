@@ -39,8 +39,8 @@ struct LightingKeyframe {
 // The lighting at one instant, as the renderer uses it.
 struct Lighting {
   Eigen::Vector3d sun_direction{0, 0, 1};  // unit, world frame, from the ground towards the sun
-  double sun_strength = 1.0;               // direct irradiance on a surface facing a clear sun
-  double ambient = 0.35;                   // sky fill on an upward surface
+  double sun_strength = 1.6;               // direct irradiance on a surface facing a clear sun
+  double ambient = 0.4;                    // sky fill on an upward surface
   double cloud_cover = 0.0;                // 0 clear .. 1 overcast
   Eigen::Vector3f sky_colour{0.30f, 0.50f, 0.90f};  // linear RGB at the zenith of a clear sky
   bool shadows = true;
@@ -49,8 +49,10 @@ struct Lighting {
 struct LightingParams {
   double sun_elevation_deg = 45;   // above the horizon
   double sun_azimuth_deg = 135;    // counter-clockwise from the world's +x (the rows' direction)
-  double sun_strength = 1.0;
-  double ambient = 0.35;
+  // A clear sun gives about four times the sky's light on the ground; with
+  // exposure 1 sunlit soil lands in the upper half of the 8-bit range.
+  double sun_strength = 1.6;
+  double ambient = 0.4;
   double cloud_cover = 0.2;
   std::vector<double> sky_colour = {0.30, 0.50, 0.90};  // linear RGB, zenith
   bool shadows = true;

@@ -32,7 +32,7 @@ namespace lavender::render {
 
 // The meshes of Field::models, indexed like it: meshes[m][l] is model m at
 // level l (0 = fine, 1 = medium, 2 = coarse). A null coarser level reuses
-// the next finer one.
+// the next finer one. The renderer adds a fourth, far level of its own.
 using ModelMeshes = std::vector<std::array<std::shared_ptr<const mesh::Mesh>, 3>>;
 
 // Loads every model's levels with mesh::load_mesh, from the paths in
@@ -44,9 +44,11 @@ struct RenderParams {
   // Distances are for the default 224-pixel D435 view and grow with the
   // pixels per radian of larger images. At 3 m a mature plant spans about 35
   // x 30 px at 224, which the medium mesh (about 450 triangles) already fills;
-  // at 8 m about 13 x 10 px, which the coarse one (about 100) does.
+  // at 7 m about 15 x 12 px, which the coarse one (about 100) does; past 14 m
+  // a few pixels, for the renderer's own 25-triangle far level.
   double lod_medium_m = 3.0;    // plants farther than this use the medium mesh
-  double lod_coarse_m = 8.0;    // and farther than this the coarse one
+  double lod_coarse_m = 7.0;    // farther than this the coarse one
+  double lod_far_m = 14.0;      // and farther than this the far level
   double terrain_lod_m = 3.0;   // terrain chunks halve their resolution at 1, 2, 4, 8 times this distance
   int shadow_map_px = 512;      // side of the square shadow map: 2 cm texels over 10 m
   double shadow_extent_m = 10.0;// side of the ground square ahead of the camera that receives shadows
@@ -56,6 +58,7 @@ struct RenderParams {
   void visit(V& v) {
     v("lod_medium_m", lod_medium_m, config::positive());
     v("lod_coarse_m", lod_coarse_m, config::positive());
+    v("lod_far_m", lod_far_m, config::positive());
     v("terrain_lod_m", terrain_lod_m, config::positive());
     v("shadow_map_px", shadow_map_px, config::int_in_range(64, 8192));
     v("shadow_extent_m", shadow_extent_m, config::positive());
