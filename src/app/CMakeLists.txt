@@ -7,3 +7,6 @@ target_link_libraries(lavender PRIVATE lavender_nn)
 # lavender regress: result tables against a baseline.
 target_sources(lavender PRIVATE cmd_regress.cc)
 target_link_libraries(lavender PRIVATE lavender_sim)
+# lavender render: the camera (EGL).
+target_sources(lavender PRIVATE cmd_render.cc)
+target_link_libraries(lavender PRIVATE lavender_render)

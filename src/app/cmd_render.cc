@@ -1,0 +1,195 @@
+// lavender render WORLD --pose x,y,yaw --out DIR: one RGB-D frame with exact
+// labels from a pose in a generated field, as the simulator's camera sees it.
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "args.h"
+#include "commands.h"
+#include "lavender/common/error.h"
+#include "lavender/config/visit.h"
+#include "lavender/field/generator.h"
+#include "lavender/io/files.h"
+#include "lavender/io/images.h"
+#include "lavender/render/labels.h"
+#include "lavender/render/renderer.h"
+
+namespace lavender::app {
+namespace {
+
+// The keys `lavender render` reads from --config and --set.
+struct RenderConfig {
+  render::CameraParams camera;
+  render::LightingParams lighting;
+  render::RenderParams render;
+  template <class V>
+  void visit(V& v) {
+    v("camera", camera);
+    v("lighting", lighting);
+    v("render", render);
+  }
+};
+
+geometry::Pose2 parse_pose(const std::string& text) {
+  std::istringstream in(text);
+  geometry::Pose2 p;
+  char c1 = 0, c2 = 0;
+  if (!(in >> p.x >> c1 >> p.y >> c2 >> p.yaw) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof()) {
+    throw InputError("--pose: must be x,y,yaw (m, m, rad), got " + text);
+  }
+  return p;
+}
+
+std::uint64_t parse_u64(const std::string& option, const std::string& text) {
+  std::uint64_t x = 0;
+  std::size_t used = 0;
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  if (digits) {
+    try {
+      x = std::stoull(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+  }
+  if (!digits || used != text.size()) throw InputError(option + ": must be a non-negative integer, got " + text);
+  return x;
+}
+
+// Labels in colours for people, BGR: sky blue, soil brown, lavender purple,
+// weed green, other grey.
+cv::Mat colourise_labels(const cv::Mat& label) {
+  static const cv::Vec3b palette[render::kLabelCount] = {
+      {235, 206, 135}, {45, 82, 139}, {211, 85, 186}, {50, 205, 50}, {128, 128, 128}};
+  cv::Mat out(label.size(), CV_8UC3);
+  for (int r = 0; r < label.rows; ++r) {
+    for (int c = 0; c < label.cols; ++c) {
+      const int l = label.at<std::uint8_t>(r, c);
+      out.at<cv::Vec3b>(r, c) = l < render::kLabelCount ? palette[l] : cv::Vec3b(255, 255, 255);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int cmd_render(const Argv& argv) {
+  const auto args =
+      ArgParser("render",
+                "Renders one RGB-D frame with exact labels at a robot pose in a generated field:\n"
+                "rgb.png, depth.png (16-bit mm, 0 = no reading), label.png (0 sky, 1 soil,\n"
+                "2 lavender, 3 weed, 4 other), depth_vis.png, label_vis.png and render.json.")
+          .positional("WORLD", "world spec, e.g. worlds/tuscania_a.yaml")
+          .option("--pose", "X,Y,YAW", "robot base pose on the terrain: m, m, rad (required)")
+          .option("--out", "DIR", "output folder (required)")
+          .option("--seed", "N", "field generator seed (default 1)")
+          .option("--frame-seed", "N", "sensor-noise seed (default 0)")
+          .option("--time", "S", "time for the lighting schedule, s (default 0)")
+          .option("--config", "FILE", "YAML with camera:, lighting: and render: sections")
+          .option("--assets", "DIR", "assets folder (default: WORLD/../../assets, else ./assets)")
+          .option("--repeat", "N", "render the frame N times and report the median time (default 1)")
+          .repeated("--set", "KEY=VALUE",
+                    "override a key: camera.*, lighting.* and render.* go to the camera,\n"
+                    "      anything else to the world spec (e.g. camera.width=640, rows.count=4)")
+          .parse(argv);
+  if (!args) return kExitOk;
+  const auto out = args->value("--out");
+  if (!out) throw InputError("lavender render: --out DIR is required");
+  const auto pose_text = args->value("--pose");
+  if (!pose_text) throw InputError("lavender render: --pose X,Y,YAW is required");
+  const geometry::Pose2 pose = parse_pose(*pose_text);
+  const std::uint64_t seed = parse_u64("--seed", args->value_or("--seed", "1"));
+  const std::uint64_t frame_seed = parse_u64("--frame-seed", args->value_or("--frame-seed", "0"));
+  const double time_s = args->double_value_or("--time", 0.0);
+  const int repeat = args->int_value_or("--repeat", 1);
+  if (repeat < 1) throw InputError("--repeat: must be an integer >= 1, got " + std::to_string(repeat));
+  const std::filesystem::path world = args->positional()[0];
+  std::filesystem::path assets = "assets";
+  if (const auto a = args->value("--assets")) {
+    assets = *a;
+  } else if (std::filesystem::exists(world.parent_path() / ".." / "assets")) {
+    assets = (world.parent_path() / ".." / "assets").lexically_normal();
+  }
+
+  // Split the overrides between the camera's document and the world spec.
+  std::vector<std::string> camera_sets, world_sets;
+  for (const std::string& s : args->values("--set")) {
+    const bool camera_key = s.rfind("camera.", 0) == 0 || s.rfind("lighting.", 0) == 0 || s.rfind("render.", 0) == 0;
+    (camera_key ? camera_sets : world_sets).push_back(s);
+  }
+  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"))
+                                                 : config::from_string("{}", "(defaults)");
+  config::apply_overrides(doc, camera_sets);
+  const auto cfg = config::read_document<RenderConfig>(doc);
+  if (!(time_s >= 0)) throw InputError("--time: must be >= 0, got " + args->value_or("--time", ""));
+
+  // Everything is validated before the renderer starts.
+  const auto t0 = std::chrono::steady_clock::now();
+  const field::WorldSpec spec = field::load_world(world, world_sets);
+  const field::Field f = field::generate_field(spec, seed, assets);
+  const render::ModelMeshes meshes = render::load_model_meshes(f);
+  const auto t1 = std::chrono::steady_clock::now();
+  render::Renderer renderer(f, meshes, cfg.render);
+  const auto t2 = std::chrono::steady_clock::now();
+  const Eigen::Isometry3d base = render::base_pose_on_terrain(f.terrain, pose);
+  const render::Lighting lighting = cfg.lighting.at(time_s);
+  const render::RgbdFrame frame = renderer.render_from_base(base, cfg.camera, lighting, frame_seed);
+  const auto t3 = std::chrono::steady_clock::now();
+  auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  // Timing only: the repeats' frames are identical to the first and dropped.
+  std::vector<double> times;
+  const std::clock_t cpu0 = std::clock();
+  for (int i = 1; i < repeat; ++i) {
+    const auto a = std::chrono::steady_clock::now();
+    renderer.render_from_base(base, cfg.camera, lighting, frame_seed);
+    times.push_back(ms(a, std::chrono::steady_clock::now()));
+  }
+  const std::clock_t cpu1 = std::clock();
+
+  const std::filesystem::path dir = *out;
+  io::write_rgb(dir / "rgb.png", frame.rgb);
+  io::write_depth_mm_png(dir / "depth.png", frame.depth_m);
+  io::write_gray(dir / "label.png", frame.label);
+  io::write_bgr(dir / "depth_vis.png", io::colourise_depth(frame.depth_m, cfg.camera.depth_max_m));
+  io::write_bgr(dir / "label_vis.png", colourise_labels(frame.label));
+
+  const render::RenderStats& s = renderer.last_stats();
+  nlohmann::json j;
+  j["world"] = world.string();
+  j["seed"] = seed;
+  j["frame_seed"] = frame_seed;
+  j["time_s"] = time_s;
+  j["pose"] = {{"x", pose.x}, {"y", pose.y}, {"yaw", pose.yaw}, {"z", base.translation().z()}};
+  j["config"] = config::to_json(cfg);
+  j["stats"] = {{"triangles", s.triangles},
+                {"terrain_triangles", s.terrain_triangles},
+                {"shadow_triangles", s.shadow_triangles},
+                {"instances_drawn", s.instances_drawn},
+                {"instances_culled", s.instances_culled},
+                {"instances_per_level", s.instances_per_level},
+                {"draw_calls", s.draw_calls}};
+  const render::ContextInfo& gl = renderer.context_info();
+  j["gl"] = {{"platform", gl.platform}, {"device", gl.device}, {"renderer", gl.renderer}, {"version", gl.version}};
+  io::write_file_atomic(dir / "render.json", j.dump(2) + "\n");
+
+  std::printf("%s: %d x %d at (%.3f, %.3f, yaw %.3f), %lld + %lld shadow triangles, %d instances drawn\n",
+              f.name.c_str(), cfg.camera.width, cfg.camera.height, pose.x, pose.y, pose.yaw,
+              static_cast<long long>(s.triangles), static_cast<long long>(s.shadow_triangles), s.instances_drawn);
+  std::printf("field + meshes %.0f ms, GL start-up %.0f ms, first frame %.1f ms; %s (%s)\n", ms(t0, t1), ms(t1, t2),
+              ms(t2, t3), gl.renderer.c_str(), gl.device.c_str());
+  if (!times.empty()) {
+    std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+    // Process CPU time counts llvmpipe's threads too, and is less disturbed
+    // than wall time by other programs on a shared machine.
+    const double cpu_ms = 1000.0 * double(cpu1 - cpu0) / CLOCKS_PER_SEC / double(times.size());
+    std::printf("median of %zu repeats: %.2f ms per frame (%.2f ms of CPU per frame, all threads)\n", times.size(),
+                times[times.size() / 2], cpu_ms);
+  }
+  std::printf("wrote rgb.png, depth.png, label.png, depth_vis.png, label_vis.png, render.json in %s\n", dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace lavender::app
