@@ -4,9 +4,9 @@ target_compile_definitions(lavender PRIVATE LAVENDER_VERSION="${PROJECT_VERSION}
 # The network's commands; lavender_nn brings libtorch.
 target_sources(lavender PRIVATE cmd_train.cc cmd_eval_seg.cc)
 target_link_libraries(lavender PRIVATE lavender_nn)
-# lavender regress: result tables against a baseline.
-target_sources(lavender PRIVATE cmd_regress.cc)
-target_link_libraries(lavender PRIVATE lavender_sim)
 # lavender render: the camera (EGL).
 target_sources(lavender PRIVATE cmd_render.cc)
 target_link_libraries(lavender PRIVATE lavender_render)
+# lavender run and regress: the closed loop, its results and their regression.
+target_sources(lavender PRIVATE cmd_regress.cc cmd_run.cc)
+target_link_libraries(lavender PRIVATE lavender_sim)

@@ -19,9 +19,10 @@ struct Command {
 // The table of subcommands, in the order `lavender --help` lists them.
 const std::vector<Command>& commands();
 
+int cmd_run(const Argv& argv);
 int cmd_replay(const Argv& argv);
-int cmd_render(const Argv& argv);
 int cmd_regress(const Argv& argv);
+int cmd_render(const Argv& argv);
 int cmd_train(const Argv& argv);
 int cmd_eval_seg(const Argv& argv);
 int cmd_field(const Argv& argv);

@@ -10,10 +10,11 @@ namespace lavender::app {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
+      {"run", "closed-loop runs of a scenario: tables, plots, trajectories", cmd_run},
       {"field", "generate a field from a world spec: field.json and a top view", cmd_field},
       {"replay", "run segmentation and the controller on recorded frames", cmd_replay},
-      {"render", "render one RGB-D frame with exact labels at a pose in a field", cmd_render},
       {"regress", "compare results with a baseline; exit 1 when they regressed", cmd_regress},
+      {"render", "render one RGB-D frame with exact labels at a pose in a field", cmd_render},
       {"train", "train the segmentation network on a dataset folder", cmd_train},
       {"eval-seg", "score a segmentation model on a dataset folder", cmd_eval_seg},
   };

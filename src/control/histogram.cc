@@ -103,7 +103,9 @@ Velocity velocity_from_offset(double d_px, int width, double v_max, double omega
   const double half = width / 2.0;
   const double q = (d_px * d_px) / (half * half);
   const double sign = d_px >= 0 ? 1.0 : -1.0;
-  return {v_max * (1.0 - q), -omega_max * sign * q};
+  // At d = 0 the product is -0.0; report the plain zero it means.
+  const double omega = q == 0.0 ? 0.0 : -omega_max * sign * q;
+  return {v_max * (1.0 - q), omega};
 }
 
 }  // namespace lavender::control

@@ -77,11 +77,11 @@ cv::Mat draw_decision(const cv::Mat& background, const cv::Mat& mask, const cont
   } else {
     std::snprintf(line1, sizeof line1, "no gap");
   }
-  std::snprintf(line2, sizeof line2, "v = %.3f m/s   omega = %+.3f rad/s   depth cut %.2f m", decision.command.v,
+  std::snprintf(line2, sizeof line2, "v %.3f m/s  omega %+.3f rad/s  cut %.2f m", decision.command.v,
                 decision.command.omega, params.depth_threshold_m);
   const int y = top + kHistogramHeight;
-  cv::putText(out, line1, {6, y + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, kCentre, 1, cv::LINE_AA);
-  cv::putText(out, line2, {6, y + 38}, cv::FONT_HERSHEY_SIMPLEX, 0.5, kCentre, 1, cv::LINE_AA);
+  cv::putText(out, line1, {6, y + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kCentre, 1, cv::LINE_AA);
+  cv::putText(out, line2, {6, y + 38}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kCentre, 1, cv::LINE_AA);
   return out;
 }
 

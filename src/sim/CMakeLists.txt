@@ -5,4 +5,10 @@ lavender_module(sim
     plots.cc
     regress.cc
     sweep_report.cc
-  DEPS lavender_io lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc)
+    metrics.cc
+    scenario.cc
+    world.cc
+    run.cc
+    plan.cc
+    batch.cc
+  DEPS lavender_field lavender_render lavender_physics lavender_control lavender_perception lavender_io lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc)

@@ -210,6 +210,55 @@ void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, i
   io::write_file_atomic(run_dir / "result.json", result_json(r).dump(2) + "\n");
 }
 
+std::vector<Sample> read_trajectory_csv(const std::filesystem::path& file) {
+  std::istringstream in(io::read_file(file));
+  std::string line;
+  std::vector<std::string> header, cells;
+  if (!std::getline(in, line) || !csv::split(line, header)) throw InputError(file.string() + ": no header row");
+  const auto column = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw InputError(file.string() + ": no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t t = column("t_s"), x = column("x"), y = column("y"), z = column("z"), yaw = column("yaw"),
+                    v_cmd = column("v_cmd"), omega_cmd = column("omega_cmd"), v_meas = column("v_meas"),
+                    omega_meas = column("omega_meas"), s_m = column("s_m"), lateral = column("lateral_m"),
+                    first = column("cluster_first"), last = column("cluster_last"), d = column("d_px"),
+                    eor = column("end_of_row");
+  std::vector<Sample> out;
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    if (!csv::split(line, cells) || cells.size() != header.size()) {
+      throw InputError(file.string() + ": row " + std::to_string(row) + ": expected " + std::to_string(header.size()) + " cells");
+    }
+    const auto num = [&](std::size_t c) {
+      double v = 0;
+      const auto [ptr, ec] = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), v);
+      if (ec != std::errc() || ptr != cells[c].data() + cells[c].size()) {
+        throw InputError(file.string() + ": row " + std::to_string(row) + ": " + header[c] + ": not a number, got " + cells[c]);
+      }
+      return v;
+    };
+    Sample s;
+    s.t_s = num(t);
+    s.position = {num(x), num(y), num(z)};
+    s.pose = {s.position.x(), s.position.y(), num(yaw)};
+    s.orientation = Eigen::AngleAxisd(s.pose.yaw, Eigen::Vector3d::UnitZ());
+    s.v_cmd = num(v_cmd);
+    s.omega_cmd = num(omega_cmd);
+    s.v_meas = num(v_meas);
+    s.omega_meas = num(omega_meas);
+    s.s_m = num(s_m);
+    s.lateral_m = num(lateral);
+    s.cluster_first = static_cast<int>(num(first));
+    s.cluster_last = static_cast<int>(num(last));
+    s.d_px = num(d);
+    s.end_of_row = num(eor) != 0;
+    out.push_back(s);
+  }
+  return out;
+}
+
 json result_json(const RunResult& r) {
   json j;
   visit_run(r, [&](const char* k, const auto& v) { j[k] = v; });

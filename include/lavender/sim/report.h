@@ -51,6 +51,11 @@ std::string success_rate_text(int successes, int runs);
 // Throws std::invalid_argument for every_n_ticks < 1.
 void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, int every_n_ticks);
 
+// Reads trajectory.csv back (the rows it holds, at 6 decimals): for plots of
+// runs that finished in another process. InputError naming the file when a
+// column is missing or a cell is not a number.
+std::vector<Sample> read_trajectory_csv(const std::filesystem::path& file);
+
 // Everything in the RunResult except its trajectory and events, plus the
 // software's name and version: enough to resume a batch without the run.
 nlohmann::json result_json(const RunResult& r);

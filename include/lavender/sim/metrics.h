@@ -1,0 +1,36 @@
+// The metrics of DESIGN.md §5, as pure functions of a trajectory and the
+// ground-truth centerline.
+#pragma once
+
+#include <vector>
+
+#include "lavender/geometry/polyline.h"
+#include "lavender/sim/result.h"
+
+namespace lavender::sim {
+
+// Arc length along the centerline and signed lateral error (positive left)
+// of a base position on the ground plane.
+geometry::Projection locate(const geometry::Polyline2& centerline, const Eigen::Vector2d& base_xy);
+
+// RMSE of the lateral error sampled at uniform arc length: at s = s0, s0 +
+// spacing, ... up to the farthest arc length reached, where s0 is the start's
+// arc length; both ends are clamped to the row [0, length]. At each sample
+// the lateral error is interpolated linearly between the two trajectory
+// samples whose arc lengths bracket it, taking the first time the robot got
+// there. Fills rmse_m, rmse_samples, rmse_spacing_m, s_start_m, s_end_m,
+// max_abs_lateral_m (over the sampled points).
+void compute_rmse(const std::vector<Sample>& trajectory, double row_length_m, double spacing_m, Metrics& out);
+
+// Distance travelled by the base on the ground plane while inside the row
+// (0 <= s <= length): the sum of the steps whose two ends are both inside.
+double path_length_in_row(const std::vector<Sample>& trajectory, double row_length_m);
+
+// Mean and sample standard deviation (n - 1; 0 for fewer than two values).
+struct MeanStd {
+  double mean = 0;
+  double std = 0;
+};
+MeanStd mean_std(const std::vector<double>& values);
+
+}  // namespace lavender::sim

@@ -1,0 +1,38 @@
+// Expanding a scenario file into the runs it asks for: every variant of its
+// sweep times every run of its run list, each with its own configuration as
+// used. Everything is read and validated here, before any run starts.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lavender/sim/run.h"
+
+namespace lavender::sim {
+
+using KeyValues = std::vector<std::pair<std::string, std::string>>;  // (key, value as written)
+
+struct Variant {
+  std::string id;          // "" without a sweep, else "variant_000"...
+  KeyValues values;        // the swept keys' values for this variant
+  std::vector<RunPlan> runs;
+};
+
+struct Plan {
+  std::string name;                  // results/<name>/
+  std::filesystem::path file;        // the scenario file
+  nlohmann::json config_given;       // the file as written, with the command line's --set applied
+  nlohmann::json config_used;        // the scenario's settings with defaults filled in (before per-run changes)
+  std::vector<std::string> sweep_keys;
+  std::vector<Variant> variants;     // one, without a sweep
+  std::size_t run_count() const;
+};
+
+// Reads the scenario and expands it. Throws InputError naming the file and
+// key for any bad value, unknown key, impossible combination, missing world
+// or URDF, corridor that does not exist, or unavailable segmenter.
+Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets);
+
+}  // namespace lavender::sim

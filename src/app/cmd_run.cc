@@ -1,0 +1,111 @@
+// lavender run [SCENARIO]: the closed loop over every run of a scenario,
+// with tables, plots and a summary under results/<scenario>/.
+#include <chrono>
+#include <iostream>
+
+#include <unistd.h>
+
+#include "args.h"
+#include "commands.h"
+#include "lavender/common/error.h"
+#include "lavender/io/files.h"
+#include "lavender/io/images.h"
+#include "lavender/sim/batch.h"
+#include "lavender/sim/plan.h"
+#include "lavender/sim/plots.h"
+#include "lavender/sim/report.h"
+#include "lavender/sim/sweep_report.h"
+#include "lavender/sim/world.h"
+#include "segmenters.h"
+
+namespace lavender::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Tables, summary and plots of one set of runs (a scenario, or one variant).
+void write_reports(const fs::path& dir, const std::string& title, const sim::Plan& plan,
+                   const std::vector<sim::RunPlan>& runs, std::vector<sim::RunResult>& results, double wall_s) {
+  io::write_file_atomic(dir / "summary.json",
+                        sim::summary_json(results, plan.config_given, plan.config_used, wall_s).dump(2) + "\n");
+  io::write_file_atomic(dir / "table.md", sim::table_markdown(results, title));
+  io::write_file_atomic(dir / "table.csv", sim::table_csv(results));
+  // Trajectories come back from the runs' files; the field is regenerated
+  // (deterministic and cheap) for the picture.
+  for (auto& r : results) {
+    if (r.trajectory.empty() && fs::exists(dir / r.id / "trajectory.csv")) {
+      r.trajectory = sim::read_trajectory_csv(dir / r.id / "trajectory.csv");
+    }
+  }
+  if (!runs.empty()) {
+    const field::Field field = sim::make_field(runs.front().params.world, runs.front().seed);
+    io::write_bgr(dir / "trajectories.png", sim::plot_scenario(field, results));
+  }
+}
+
+}  // namespace
+
+int cmd_run(const Argv& argv) {
+  const auto args =
+      ArgParser("run",
+                "Runs every run of a scenario in closed loop (render, segment, control, physics) and writes\n"
+                "per-run trajectories and events, summary.json, the paper's Table 1 (table.md, table.csv)\n"
+                "and trajectory plots under results/<scenario>/.")
+          .positional("SCENARIO", "scenario file (default: scenarios/paper_sim.yaml)", false)
+          .option("--out", "DIR", "where results go (default: results/<scenario name>)")
+          .option("-j", "N", "runs at once, each in its own process (default 1)")
+          .repeated("--set", "KEY=VALUE", "override a scenario key, e.g. controller.v_max=0.4")
+          .flag("--resume", "skip runs already finished with the same configuration")
+          .parse(argv);
+  if (!args) return kExitOk;
+
+  const fs::path scenario = args->positional().empty() ? sim::resolve("scenarios/paper_sim.yaml")
+                                                        : fs::path(args->positional()[0]);
+  const int jobs = args->int_value_or("-j", 1);
+  if (jobs < 1) throw InputError("-j: must be >= 1, got " + std::to_string(jobs));
+  // Everything is read and checked here, before any run starts.
+  const sim::Plan plan = sim::make_plan(scenario, args->values("--set"));
+  for (const auto& v : plan.variants) {
+    for (const auto& r : v.runs) make_segmenter(r.params.perception);  // weights load, or a clear error
+  }
+  const fs::path out = args->value("--out") ? fs::path(*args->value("--out"))
+                                            : sim::repository_root() / "results" / plan.name;
+  fs::create_directories(out);
+  std::cerr << "lavender run: " << plan.name << ": " << plan.run_count() << " run(s)"
+            << (plan.variants.size() > 1 ? " in " + std::to_string(plan.variants.size()) + " variants" : "")
+            << ", " << jobs << " at a time, results in " << out.string() << "\n";
+
+  sim::BatchOptions options;
+  options.jobs = jobs;
+  options.resume = args->flag("--resume");
+  options.progress_bar = ::isatty(STDERR_FILENO) != 0;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<sim::VariantResult> variants;
+  bool any_error = false;
+  for (const auto& v : plan.variants) {
+    const fs::path dir = v.id.empty() ? out : out / v.id;
+    const auto v0 = std::chrono::steady_clock::now();
+    auto results = sim::run_batch(v.runs, dir, options, make_segmenter);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+    std::string title = plan.name;
+    for (const auto& [key, value] : v.values) title += " " + key + "=" + value;
+    write_reports(dir, title, plan, v.runs, results, wall);
+    for (const auto& r : results) any_error |= r.outcome == sim::Outcome::kError;
+    variants.push_back({v.values, std::move(results)});
+  }
+  if (!plan.sweep_keys.empty()) {
+    io::write_file_atomic(out / "sweep.csv", sim::sweep_csv(variants));
+    for (const auto& [name, picture] : sim::sweep_plots(variants)) io::write_bgr(out / name, picture);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (plan.sweep_keys.empty()) {
+    std::cout << io::read_file(out / "table.md");
+  } else {
+    std::cout << io::read_file(out / "sweep.csv");
+  }
+  std::cerr << "lavender run: done in " << wall << " s\n";
+  return any_error ? kExitFailure : kExitOk;
+}
+
+}  // namespace lavender::app

@@ -1,0 +1,175 @@
+#include "lavender/sim/plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "lavender/common/error.h"
+#include "lavender/field/spec.h"
+
+namespace lavender::sim {
+namespace {
+
+std::string format_number(double x, bool integer) {
+  char buf[32];
+  if (integer) {
+    std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(std::llround(x)));
+  } else {
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+  }
+  return buf;
+}
+
+// The swept keys' values for every variant.
+std::vector<KeyValues> sweep_variants(const SweepParams& sweep) {
+  if (sweep.keys.empty()) return {KeyValues{}};
+  std::vector<KeyValues> out;
+  if (sweep.mode == "grid") {
+    out.push_back({});
+    for (const auto& k : sweep.keys) {
+      std::vector<KeyValues> next;
+      for (const auto& partial : out) {
+        for (const auto& value : k.values) {
+          KeyValues v = partial;
+          v.emplace_back(k.key, value);
+          next.push_back(std::move(v));
+        }
+      }
+      out = std::move(next);
+    }
+    return out;
+  }
+  Rng rng = Rng(sweep.seed).stream("sweep");
+  for (int i = 0; i < sweep.samples; ++i) {
+    KeyValues v;
+    for (const auto& k : sweep.keys) v.emplace_back(k.key, format_number(rng.uniform(k.min, k.max), k.integer));
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+// `world.rows.pitch_m=1.4` is a change to the world spec, not to the
+// scenario's `world` block: it is appended to world.set, so that every
+// world key can be set and swept like any scenario key.
+void apply_scenario_override(config::Document& doc, const std::string& assignment, const std::string& origin) {
+  static const std::vector<std::string> kWorldRefKeys{"file", "seed", "seed_per_run", "set"};
+  if (assignment.rfind("world.", 0) == 0) {
+    const std::string rest = assignment.substr(6);
+    const std::string first = rest.substr(0, rest.find_first_of(".="));
+    if (std::find(kWorldRefKeys.begin(), kWorldRefKeys.end(), first) == kWorldRefKeys.end()) {
+      YAML::Node world = doc.root["world"];
+      if (!world.IsDefined() || world.IsNull()) {
+        doc.root["world"] = YAML::Node(YAML::NodeType::Map);
+        world.reset(doc.root["world"]);
+      }
+      if (!world.IsMap()) throw InputError(origin + " " + assignment + ": world is not a map of keys");
+      YAML::Node set = world["set"];
+      if (!set.IsDefined() || set.IsNull()) {
+        world["set"] = YAML::Node(YAML::NodeType::Sequence);
+        set.reset(world["set"]);
+      }
+      set.push_back(rest);
+      return;
+    }
+  }
+  config::apply_override(doc, assignment, origin);
+}
+
+std::string run_id(int index, std::uint64_t seed) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "run_%02d_seed_%llu", index, static_cast<unsigned long long>(seed));
+  return buf;
+}
+
+// Checks what only the world can tell: that it loads and has the corridor.
+void check_world(const ScenarioParams& p, const RunPlan& run, const std::string& file,
+                 std::map<std::string, int>& corridor_counts) {
+  const std::string key = p.world.file + "|" + [&] {
+    std::string s;
+    for (const auto& o : p.world.set) s += o + ";";
+    return s;
+  }();
+  auto it = corridor_counts.find(key);
+  if (it == corridor_counts.end()) {
+    if (!std::filesystem::exists(resolve(p.world.file))) {
+      throw InputError(file + ": world.file: no such world file, got " + p.world.file);
+    }
+    const field::WorldSpec spec = field::load_world(resolve(p.world.file), p.world.set);
+    it = corridor_counts.emplace(key, spec.rows.count - 1).first;
+  }
+  if (run.corridor < 0 || run.corridor >= it->second) {
+    throw InputError(file + ": corridors: " + run.id + " drives corridor " + std::to_string(run.corridor) + " but " +
+                     p.world.file + " has " + std::to_string(it->second) + " (0 to " + std::to_string(it->second - 1) + ")");
+  }
+  if (!std::filesystem::exists(resolve(p.robot.urdf))) {
+    throw InputError(file + ": robot.urdf: no such file, got " + p.robot.urdf);
+  }
+}
+
+}  // namespace
+
+std::size_t Plan::run_count() const {
+  std::size_t n = 0;
+  for (const auto& v : variants) n += v.runs.size();
+  return n;
+}
+
+Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets) {
+  config::Document base = config::load_file(scenario_file);
+  for (const auto& set : cli_sets) apply_scenario_override(base, set, "--set");
+  const auto scenario = config::read_document<ScenarioParams>(base);
+  const std::string file = scenario_file.string();
+
+  Plan plan;
+  plan.file = scenario_file;
+  plan.name = scenario.name.empty() ? scenario_file.stem().string() : scenario.name;
+  plan.config_given = config::yaml_to_json(base.root);
+  plan.config_used = config::to_json(scenario);
+  for (const auto& k : scenario.sweep.keys) plan.sweep_keys.push_back(k.key);
+
+  // The run list: explicit, or `count` runs from `seed`.
+  std::vector<RunEntry> entries = scenario.runs.list;
+  if (entries.empty()) {
+    for (int i = 0; i < scenario.runs.count; ++i) entries.push_back({scenario.runs.seed + static_cast<std::uint64_t>(i), "", -1, {}});
+  }
+
+  std::map<std::string, int> corridor_counts;
+  const auto variants = sweep_variants(scenario.sweep);
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    Variant variant;
+    variant.values = variants[v];
+    if (!scenario.sweep.keys.empty()) {
+      char id[32];
+      std::snprintf(id, sizeof id, "variant_%03zu", v);
+      variant.id = id;
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const RunEntry& e = entries[i];
+      config::Document doc = base;
+      doc.root = YAML::Clone(base.root);
+      for (const auto& [key, value] : variant.values) {
+        apply_scenario_override(doc, key + "=" + value, file + ": sweep (" + variant.id + ")");
+      }
+      for (const auto& s : e.set) {
+        apply_scenario_override(doc, s, file + ": runs.list[" + std::to_string(i) + "].set");
+      }
+      RunPlan run;
+      run.params = config::read_document<ScenarioParams>(doc);
+      run.index = static_cast<int>(i);
+      run.seed = e.seed;
+      run.id = run_id(run.index, run.seed);
+      run.type = !e.type.empty() ? e.type : run.params.runs.type;
+      run.corridor = e.corridor >= 0 ? e.corridor
+                                     : run.params.corridors[i % run.params.corridors.size()];
+      run.config_used = config::to_json(run.params);
+      run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
+      check_world(run.params, run, file, corridor_counts);
+      variant.runs.push_back(std::move(run));
+    }
+    plan.variants.push_back(std::move(variant));
+  }
+  return plan;
+}
+
+}  // namespace lavender::sim
