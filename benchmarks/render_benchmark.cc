@@ -1,10 +1,11 @@
 // Milliseconds per frame of the camera (render + readback of colour, depth
-// and labels) in the middle of the largest shipped world, looking down the
-// middle corridor. Target on a 2-core CPU with llvmpipe: <= 3 ms at 224 x 224.
+// and labels) in the middle of the largest shipped world, driving down the
+// middle corridor. Counters are the last frame's, shadow_tris the mean. Target on a 2-core CPU with llvmpipe: <= 3 ms at 224 x 224.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "lavender/field/generator.h"
 #include "lavender/render/renderer.h"
@@ -17,7 +18,7 @@ struct World {
   field::Field field;
   render::ModelMeshes meshes;
   std::unique_ptr<render::Renderer> renderer;
-  Eigen::Isometry3d base;
+  const field::Corridor* corridor = nullptr;
 };
 
 World& world() {
@@ -28,14 +29,19 @@ World& world() {
     w.field = field::generate_field(spec, 1, root / "assets");
     w.meshes = render::load_model_meshes(w.field);
     w.renderer = std::make_unique<render::Renderer>(w.field, w.meshes);
-    // Half way along the middle corridor, facing along it.
-    const field::Corridor& c = w.field.corridors[w.field.corridors.size() / 2];
-    const double s = c.centerline.length() / 2;
-    const Eigen::Vector2d p = c.centerline.point_at(s), t = c.centerline.tangent_at(s);
-    w.base = render::base_pose_on_terrain(w.field.terrain, {p.x(), p.y(), std::atan2(t.y(), t.x())});
+    w.corridor = &w.field.corridors[w.field.corridors.size() / 2];
     return w;
   }();
   return w;
+}
+
+// The robot half way along the middle corridor, facing along it, driving at
+// 0.5 m/s with a 15 Hz camera: frames 3.3 cm apart (the shadow map is redrawn
+// about once a metre, as in a run), over 4 m and back to the start.
+Eigen::Isometry3d pose_at(const World& w, long frame) {
+  const double s = w.corridor->centerline.length() / 2 - 2.0 + (frame % 120) * (0.5 / 15);
+  const Eigen::Vector2d p = w.corridor->centerline.point_at(s), t = w.corridor->centerline.tangent_at(s);
+  return render::base_pose_on_terrain(w.field.terrain, {p.x(), p.y(), std::atan2(t.y(), t.x())});
 }
 
 void BM_RenderFrame(benchmark::State& state) {
@@ -46,14 +52,20 @@ void BM_RenderFrame(benchmark::State& state) {
   render::LightingParams lighting_params;
   lighting_params.shadows = state.range(2) != 0;
   const render::Lighting lighting = lighting_params.at(0);
-  std::uint64_t seed = 0;
+  // The poses first, so the loop times the camera alone.
+  std::vector<Eigen::Isometry3d> poses;
+  for (long i = 0; i < 120; ++i) poses.push_back(pose_at(w, i));
+  std::uint64_t frame = 0;
+  std::int64_t shadow_triangles = 0;
   for (auto _ : state) {
-    render::RgbdFrame frame = w.renderer->render_from_base(w.base, camera, lighting, seed++);
-    benchmark::DoNotOptimize(frame.depth_m.data);
+    render::RgbdFrame f = w.renderer->render_from_base(poses[frame % poses.size()], camera, lighting, frame);
+    benchmark::DoNotOptimize(f.depth_m.data);
+    shadow_triangles += w.renderer->last_stats().shadow_triangles;
+    ++frame;
   }
   const render::RenderStats& s = w.renderer->last_stats();
   state.counters["triangles"] = static_cast<double>(s.triangles);
-  state.counters["shadow_tris"] = static_cast<double>(s.shadow_triangles);
+  state.counters["shadow_tris"] = static_cast<double>(shadow_triangles) / static_cast<double>(frame);  // per frame
   state.counters["terrain_tris"] = static_cast<double>(s.terrain_triangles);
   state.counters["instances"] = s.instances_drawn;
 }

@@ -126,18 +126,21 @@ int cmd_render(const Argv& argv) {
   const auto cfg = config::read_document<RenderConfig>(doc);
   if (!(time_s >= 0)) throw InputError("--time: must be >= 0, got " + args->value_or("--time", ""));
 
+  const render::DeviceChoice device = render::device_choice_from_env();
+
   // Everything is validated before the renderer starts.
   const auto t0 = std::chrono::steady_clock::now();
   const field::WorldSpec spec = field::load_world(world, world_sets);
   const field::Field f = field::generate_field(spec, seed, assets);
   const render::ModelMeshes meshes = render::load_model_meshes(f);
   const auto t1 = std::chrono::steady_clock::now();
-  render::Renderer renderer(f, meshes, cfg.render);
+  render::Renderer renderer(f, meshes, cfg.render, device);
   const auto t2 = std::chrono::steady_clock::now();
   const Eigen::Isometry3d base = render::base_pose_on_terrain(f.terrain, pose);
   const render::Lighting lighting = cfg.lighting.at(time_s);
   const render::RgbdFrame frame = renderer.render_from_base(base, cfg.camera, lighting, frame_seed);
   const auto t3 = std::chrono::steady_clock::now();
+  const render::RenderStats s = renderer.last_stats();  // the repeats below reuse the shadow map
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   // Timing only: the repeats' frames are identical to the first and dropped.
   std::vector<double> times;
@@ -156,7 +159,6 @@ int cmd_render(const Argv& argv) {
   io::write_bgr(dir / "depth_vis.png", io::colourise_depth(frame.depth_m, cfg.camera.depth_max_m));
   io::write_bgr(dir / "label_vis.png", colourise_labels(frame.label));
 
-  const render::RenderStats& s = renderer.last_stats();
   nlohmann::json j;
   j["world"] = world.string();
   j["seed"] = seed;

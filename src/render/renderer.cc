@@ -265,8 +265,13 @@ struct Renderer::Gl {
   // The camera's framebuffer.
   GLuint fbo = 0, colour_rb = 0, label_rb = 0, depth_rb = 0;
   int width = 0, height = 0;
-  // The sun's shadow map.
+  // The sun's shadow map, and what it was last drawn for: it is a pure
+  // function of its centre (on a 1 m grid) and the sun, so it is redrawn only
+  // when either changes, about once a metre of travel.
   GLuint shadow_fbo = 0, shadow_tex = 0;
+  bool shadow_valid = false;
+  Eigen::Vector2d shadow_centre{0, 0};
+  Eigen::Vector3d shadow_sun{0, 0, 0};
   // Scratch, kept to avoid allocations per frame.
   std::vector<InstanceData> frame_instances;
   std::vector<Draw> draws;
@@ -306,10 +311,10 @@ struct Renderer::Gl {
   void upload_terrain(const field::Terrain& terrain);
   void ensure_framebuffer(int w, int h);
   void ensure_shadow_map();
-  // Fills `draws` with the instances that pass `planes`, each at its level.
-  void collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale, bool for_shadow,
-               double shadow_reach, const std::array<Plane, 6>* camera_planes, std::vector<Draw>& out,
-               std::array<int, 4>* level_counts);
+  // Appends to `out` the draws of the instances that pass `planes`, each at
+  // the level its distance from `eye` asks for, or all at `fixed_level`.
+  void collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale, int fixed_level,
+               std::vector<Draw>& out, std::array<int, 4>* level_counts);
   std::int64_t draw(const Draw& d);  // returns the triangles drawn
 };
 
@@ -421,8 +426,14 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
       mesh_label.push_back(model.label);
       coarsest = mesh;
     }
-    model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest));
-    mesh_label.push_back(model.label);
+    // Lavender is a compact bush that a lathe outlines well; a weed's blades
+    // or leaves are not, and keep their coarse mesh.
+    if (field.models[m].kind == field::InstanceKind::kLavender) {
+      model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest));
+      mesh_label.push_back(model.label);
+    } else {
+      model.mesh[kLevels - 1] = model.mesh[kLevels - 2];
+    }
     models.push_back(model);
   }
   auto add = [&](const field::Instance& in) {
@@ -607,25 +618,15 @@ void Renderer::Gl::ensure_shadow_map() {
 }
 
 void Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale,
-                           bool for_shadow, double shadow_reach, const std::array<Plane, 6>* camera_planes,
-                           std::vector<Draw>& out, std::array<int, 4>* level_counts) {
+                           int fixed_level, std::vector<Draw>& out, std::array<int, 4>* level_counts) {
   for (auto& b : buckets) b.clear();
   const double medium = params.lod_medium_m * lod_scale, coarse = params.lod_coarse_m * lod_scale,
                far = params.lod_far_m * lod_scale;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const InstanceStatic& s = instances[i];
     if (!sphere_visible(planes, s.centre, s.radius)) continue;
-    // A caster matters only if its shadow can fall inside the camera's view.
-    if (camera_planes != nullptr && !sphere_visible(*camera_planes, s.centre, s.radius + shadow_reach * s.height)) {
-      continue;
-    }
     const double d = (s.base - eye).norm();
-    int level = d < medium ? 0 : d < coarse ? 1 : d < far ? 2 : 3;
-    // Casters one level coarser than they are seen: a shadow's outline on
-    // foliage and soil does not show the difference, and the second pass
-    // stays cheap.
-    const int shadow_level = std::max(level + 1, 2);
-    if (for_shadow) level = std::min(shadow_level, kLevels - 1);
+    const int level = fixed_level >= 0 ? fixed_level : d < medium ? 0 : d < coarse ? 1 : d < far ? 2 : 3;
     buckets[std::size_t(models[std::size_t(s.model)].mesh[std::size_t(level)])].emplace_back(d, static_cast<int>(i));
     if (level_counts != nullptr) ++(*level_counts)[std::size_t(level)];
   }
@@ -731,23 +732,25 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
 
   g.frame_instances.clear();
   std::vector<Gl::Draw> camera_draws, shadow_draws;
-  g.collect(planes, eye, lod_scale, false, 0.0, nullptr, camera_draws, &stats_.instances_per_level);
+  g.collect(planes, eye, lod_scale, -1, camera_draws, &stats_.instances_per_level);
   for (const auto& d : camera_draws) stats_.instances_drawn += d.count;
   stats_.instances_culled = static_cast<int>(g.instances.size()) - stats_.instances_drawn;
 
-  // The shadow map covers a square of ground ahead of the camera.
+  // The shadow map covers a square of ground ahead of the camera, centred on
+  // a 1 m grid so that it can be kept while the camera moves within a cell.
   const bool shadows = lighting.shadows && direct > 0 && sun.z() > 0.05;
   Eigen::Matrix4d light_view_proj = Eigen::Matrix4d::Identity();
   double shadow_bias = 0;
+  bool draw_shadow_map = false;
   if (shadows) {
     g.ensure_shadow_map();
     Eigen::Vector3d forward(axes(0, 0), axes(1, 0), 0);
     forward = forward.norm() > 1e-6 ? forward.normalized() : Eigen::Vector3d::UnitX();
     const double half = g.params.shadow_extent_m / 2;
-    Eigen::Vector3d centre = eye + forward * (half * 0.8);
-    centre.z() = eye.z() - camera.mount.height_m;
-    // Light frame: z towards the sun; snap the centre to whole texels so
-    // shadows do not shimmer as the camera moves.
+    const Eigen::Vector3d ahead = eye + forward * (half * 0.7);
+    const Eigen::Vector2d cell(std::round(ahead.x()), std::round(ahead.y()));
+    const Eigen::Vector3d centre(cell.x(), cell.y(), 0.0);  // z = 0 is the field's mean ground
+    // Light frame: z towards the sun.
     const Eigen::Vector3d lz = sun;
     const Eigen::Vector3d lx = (std::abs(lz.z()) < 0.99 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).cross(lz).normalized();
     const Eigen::Vector3d ly = lz.cross(lx);
@@ -755,18 +758,21 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
     r.row(0) = lx.transpose();
     r.row(1) = ly.transpose();
     r.row(2) = lz.transpose();
-    const double texel = g.params.shadow_extent_m / g.params.shadow_map_px;
-    Eigen::Vector3d c = r * centre;
-    c.x() = std::round(c.x() / texel) * texel;
-    c.y() = std::round(c.y() / texel) * texel;
     const double reach = 20.0;  // metres along the sun ray either side of the centre
     Eigen::Matrix4d light_view = Eigen::Matrix4d::Identity();
     light_view.topLeftCorner<3, 3>() = r;
-    light_view.topRightCorner<3, 1>() = -c - Eigen::Vector3d(0, 0, reach);
+    light_view.topRightCorner<3, 1>() = -(r * centre) - Eigen::Vector3d(0, 0, reach);
     light_view_proj = orthographic(half, 0.0, 2 * reach) * light_view;
     shadow_bias = 0.02 / (2 * reach);  // 2 cm, in depth units
-    g.collect(frustum_planes(light_view_proj), eye, lod_scale, true, 1.0 / std::max(sun.z(), 0.2), &planes,
-              shadow_draws, nullptr);
+    draw_shadow_map = !(g.shadow_valid && g.shadow_centre == cell && g.shadow_sun == sun);
+    if (draw_shadow_map) {
+      // Every caster in the box at the coarse level, whatever the camera
+      // sees: the map must not depend on where in the cell the camera is.
+      g.collect(frustum_planes(light_view_proj), eye, lod_scale, 2, shadow_draws, nullptr);
+      g.shadow_valid = true;
+      g.shadow_centre = cell;
+      g.shadow_sun = sun;
+    }
   }
   glBindBuffer(GL_ARRAY_BUFFER, g.instance_vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.frame_instances.size() * sizeof(InstanceData)),
@@ -775,7 +781,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
   const Eigen::Matrix4f vp = to_float(view_proj), lvp = to_float(light_view_proj);
   glDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_TEST);
-  if (shadows) {
+  if (draw_shadow_map) {
     glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_fbo);
     glViewport(0, 0, g.params.shadow_map_px, g.params.shadow_map_px);
     glClear(GL_DEPTH_BUFFER_BIT);

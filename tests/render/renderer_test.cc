@@ -167,6 +167,7 @@ TEST(Renderer, SamePoseTwiceGivesIdenticalBytes) {
   camera.rgb_noise = 2.0;
   const Eigen::Isometry3d base = base_pose(0.3, 0.1, 0, 0, 0, 0.05);
   const Lighting light = LightingParams{}.at(0);
+  ASSERT_TRUE(light.shadows);
   auto same = [](const cv::Mat& a, const cv::Mat& b) {
     return a.size() == b.size() && a.type() == b.type() &&
            std::equal(a.datastart, a.dataend, b.datastart);  // continuous matrices
@@ -175,6 +176,9 @@ TEST(Renderer, SamePoseTwiceGivesIdenticalBytes) {
   {
     Renderer renderer(scene.field, scene.meshes);
     a = renderer.render_from_base(base, camera, light, 42);
+    // Elsewhere in between: the shadow map is redrawn for another cell, and
+    // must come back the same.
+    renderer.render_from_base(base_pose(-2.5, 0.8, 0, 0, 0, 0.4), camera, light, 42);
     b = renderer.render_from_base(base, camera, light, 42);
     other_seed = renderer.render_from_base(base, camera, light, 43);
   }
@@ -211,11 +215,11 @@ TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
     return std::shared_ptr<const mesh::Mesh>(m);
   };
   const int model = add_model(field, meshes, field::InstanceKind::kLavender, {boxes(3), boxes(2), boxes(1)});
-  for (double x : {2.5, 5.0, 10.0, 20.0}) {
+  for (double x : {0.8, 3.0, 6.0, 12.0}) {
     field.plants.push_back(instance(field::InstanceKind::kLavender, model, {x, 0, 0}));
   }
   field.plants.push_back(instance(field::InstanceKind::kLavender, model, {-3.0, 0, 0}));  // behind
-  Renderer renderer(field, meshes);  // levels change at 3, 7 and 14 m
+  Renderer renderer(field, meshes);  // levels change at 1, 4 and 9 m
   renderer.render_from_base(Eigen::Isometry3d::Identity(), CameraParams{}, LightingParams{}.at(0), 1);
   const RenderStats& s = renderer.last_stats();
   EXPECT_EQ(s.instances_drawn, 4);

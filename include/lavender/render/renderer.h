@@ -42,14 +42,17 @@ ModelMeshes load_model_meshes(const field::Field& field);
 // Quality settings: the trade between cost and fidelity. Keys under `render.`.
 struct RenderParams {
   // Distances are for the default 224-pixel D435 view and grow with the
-  // pixels per radian of larger images. At 3 m a mature plant spans about 35
-  // x 30 px at 224, which the medium mesh (about 450 triangles) already fills;
-  // at 7 m about 15 x 12 px, which the coarse one (about 100) does; past 14 m
-  // a few pixels, for the renderer's own 25-triangle far level.
-  double lod_medium_m = 3.0;    // plants farther than this use the medium mesh
-  double lod_coarse_m = 7.0;    // farther than this the coarse one
-  double lod_far_m = 14.0;      // and farther than this the far level
-  double terrain_lod_m = 3.0;   // terrain chunks halve their resolution at 1, 2, 4, 8 times this distance
+  // pixels per radian of larger images. On llvmpipe every visible triangle
+  // costs about 0.2 us, so the levels change early: at 1 m a mature plant
+  // spans about 100 px at 224, where the fine mesh (about 1,900 triangles)
+  // starts to show; at 4 m about 25 px, which the coarse one (about 100)
+  // fills; past 9 m under 12 px, for the renderer's own 25-triangle far level.
+  // Side by side at 224 x 224, these images and ones with 3 / 7 / 14 m look
+  // alike; the frame costs about 40 % of theirs.
+  double lod_medium_m = 1.0;    // plants farther than this use the medium mesh
+  double lod_coarse_m = 4.0;    // farther than this the coarse one
+  double lod_far_m = 9.0;       // and farther than this the far level
+  double terrain_lod_m = 1.5;   // terrain chunks halve their resolution at 1, 2, 4, 8 times this distance
   int shadow_map_px = 512;      // side of the square shadow map: 2 cm texels over 10 m
   double shadow_extent_m = 10.0;// side of the ground square ahead of the camera that receives shadows
   double far_m = 300.0;         // far clipping plane (sky beyond)
