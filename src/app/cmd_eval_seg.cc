@@ -18,14 +18,14 @@ int cmd_eval_seg(const Argv& argv) {
           .option("--data", "DIR", "dataset folder (required)")
           .option("--out", "DIR", "write report.txt and side-by-side pictures (RGB | truth | prediction) there")
           .option("--pictures", "N", "number of pictures with --out (default 6)")
-          .option("--threads", "N", "torch threads (default 2)")
+          .option("--threads", "N", "torch threads (default 1)")
           .parse(argv);
   if (!args) return kExitOk;
   const auto model_file = args->value("--model");
   const auto data_dir = args->value("--data");
   if (!model_file) throw InputError("lavender eval-seg: --model MODEL is required");
   if (!data_dir) throw InputError("lavender eval-seg: --data DIR is required");
-  const int threads = args->int_value_or("--threads", 2);
+  const int threads = args->int_value_or("--threads", 1);
   const int pictures = args->int_value_or("--pictures", 6);
   if (threads < 1) throw InputError("--threads: must be >= 1, got " + std::to_string(threads));
   if (pictures < 0) throw InputError("--pictures: must be >= 0, got " + std::to_string(pictures));

@@ -61,7 +61,7 @@ int cmd_train(const Argv& argv) {
           .option("--lr", "X", "Adam learning rate (default 3e-4)")
           .option("--batch", "N", "images per step (default 16)")
           .option("--seed", "S", "seed of weights, split, shuffles and augmentations (default 1)")
-          .option("--threads", "N", "torch threads (default 2)")
+          .option("--threads", "N", "torch threads (default 1; 2 is faster only on an idle machine)")
           .option("--config", "FILE", "YAML file of training parameters (keys as in MODEL.json's params)")
           .repeated("--set", "KEY=VALUE", "override one parameter, e.g. augment.hue=0.05")
           .flag("--resume", "continue from MODEL.ckpt if it exists")
@@ -77,7 +77,7 @@ int cmd_train(const Argv& argv) {
   // The named options are overrides like --set, so one set of rules checks them.
   for (const auto& [option, key] : {std::pair{"--arch", "model.arch"}, {"--epochs", "epochs"}, {"--lr", "lr"},
                                     {"--batch", "batch"}, {"--seed", "seed"}, {"--threads", "threads"}}) {
-    if (const auto v = args->value(option)) config::apply_override(doc, std::string(key) + "=" + *v);
+    if (const auto v = args->value(option)) config::apply_override(doc, std::string(key) + "=" + *v, option);
   }
   config::apply_overrides(doc, args->values("--set"));
   const auto params = config::read_document<nn::TrainParams>(doc);

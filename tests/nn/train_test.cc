@@ -22,7 +22,7 @@ TrainParams tiny_params(int epochs) {
   p.seed = 5;
   p.val_fraction = 0.25;
   p.input_size = 96;
-  p.threads = 2;
+  p.threads = 1;  // two threads spin-wait badly on a busy shared machine
   p.lr = 1e-3;  // a few steps must show a trend; the shipped models use 3e-4
   return p;
 }

@@ -27,7 +27,10 @@ struct TrainParams {
   double val_fraction = 0.1;  // share of frames held out for validation (at least one frame)
   double dice_weight = 0.0;   // loss = BCE + dice_weight * (1 - soft Dice)
   int input_size = 224;       // frames are resized to this square size
-  int threads = 2;            // torch intra-op threads
+  // torch intra-op threads. 1 by default: on a shared machine (CI, several
+  // runs at once) two OpenMP threads spin-wait for each other and run up to
+  // 30x slower; on an idle 2-core machine 2 is faster, so ask for it there.
+  int threads = 1;
   AugmentParams augment;
 
   template <class V>
