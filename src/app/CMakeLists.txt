@@ -2,7 +2,7 @@ add_executable(lavender main.cc args.cc segmenters.cc cmd_replay.cc cmd_field.cc
 target_link_libraries(lavender PRIVATE lavender_control lavender_perception lavender_replay lavender_io lavender_field)
 target_compile_definitions(lavender PRIVATE LAVENDER_VERSION="${PROJECT_VERSION}")
 # The network's commands; lavender_nn brings libtorch.
-target_sources(lavender PRIVATE cmd_train.cc cmd_eval_seg.cc)
+target_sources(lavender PRIVATE cmd_train.cc cmd_eval_seg.cc cmd_dataset.cc)
 target_link_libraries(lavender PRIVATE lavender_nn)
 # lavender render: the camera (EGL).
 target_sources(lavender PRIVATE cmd_render.cc)

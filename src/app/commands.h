@@ -25,6 +25,7 @@ int cmd_regress(const Argv& argv);
 int cmd_render(const Argv& argv);
 int cmd_train(const Argv& argv);
 int cmd_eval_seg(const Argv& argv);
+int cmd_dataset(const Argv& argv);
 int cmd_field(const Argv& argv);
 
 }  // namespace lavender::app

@@ -17,6 +17,7 @@ const std::vector<Command>& commands() {
       {"render", "render one RGB-D frame with exact labels at a pose in a field", cmd_render},
       {"train", "train the segmentation network on a dataset folder", cmd_train},
       {"eval-seg", "score a segmentation model on a dataset folder", cmd_eval_seg},
+      {"dataset", "render a labelled segmentation dataset from worlds", cmd_dataset},
   };
   return table;
 }

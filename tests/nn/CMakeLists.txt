@@ -4,3 +4,5 @@ lavender_test(nn_test
 # The only test that includes torch (slow to compile): batch-norm folding.
 find_package(Torch REQUIRED)
 lavender_test(nn_net_test SOURCES net_test.cc DEPS lavender_nn ${TORCH_LIBRARIES})
+# Through the program: lavender dataset (needs EGL), train and eval-seg.
+lavender_test(nn_cli_test SOURCES cli_test.cc DEPS lavender_nn lavender_io lavender_testing)

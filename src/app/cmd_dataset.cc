@@ -1,0 +1,201 @@
+// lavender dataset: renders a labelled segmentation dataset (RGB, crop mask
+// from the exact labels, depth, index.jsonl with per-frame conditions) in the
+// layout of include/lavender/nn/dataset.h, with domain randomisation. A
+// dataset is a function of (worlds, frames, seed, frames per field).
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "args.h"
+#include "commands.h"
+#include "lavender/common/error.h"
+#include "lavender/common/rng.h"
+#include "lavender/field/generator.h"
+#include "lavender/io/files.h"
+#include "lavender/io/images.h"
+#include "lavender/nn/dataset.h"
+#include "lavender/render/labels.h"
+#include "lavender/render/renderer.h"
+
+namespace lavender::app {
+namespace {
+
+const std::vector<std::string> kLightings = {"nominal", "low_sun", "overcast"};
+
+std::string vec3(double a, double b, double c) {
+  std::ostringstream out;
+  out << "[" << a << "," << b << "," << c << "]";
+  return out.str();
+}
+
+// The field-level randomisation, as world-spec overrides: growth stage,
+// flower colour spread, soil colour and weeds.
+struct FieldDraw {
+  std::vector<std::string> overrides;
+  std::string weeds;  // none | sparse | dense
+};
+
+FieldDraw draw_field(Rng& rng) {
+  FieldDraw d;
+  static const char* stages[] = {"young", "mature", "blooming"};
+  d.overrides.push_back(std::string("plants.growth_stage=") + stages[rng.uniform_int(0, 2)]);
+  d.overrides.push_back("plants.tint_sd=" + std::to_string(rng.uniform(0.03, 0.15)));
+  const double soil = rng.uniform(0.6, 1.4), warm = rng.uniform(0.9, 1.1);
+  d.overrides.push_back("terrain.soil_colour=" + vec3(0.45 * soil * warm, 0.36 * soil, 0.27 * soil / warm));
+  const double u = rng.uniform();
+  d.weeds = u < 0.4 ? "none" : (u < 0.7 ? "sparse" : "dense");
+  const double density = d.weeds == "none" ? 0.0 : (d.weeds == "sparse" ? 0.4 : 1.5);
+  d.overrides.push_back("weeds.density_per_m2=" + std::to_string(density));
+  d.overrides.push_back("weeds.where=both");
+  return d;
+}
+
+// Sun, sky and clouds for one frame: nominal (sun well up, few clouds), low
+// sun (long shadows, warm grazing light) or overcast.
+render::LightingParams draw_lighting(const std::string& kind, Rng& rng) {
+  render::LightingParams l;
+  l.sun_azimuth_deg = rng.uniform(0, 360);
+  if (kind == "nominal") {
+    l.sun_elevation_deg = rng.uniform(35, 70);
+    l.cloud_cover = rng.uniform(0.0, 0.5);
+  } else if (kind == "low_sun") {
+    l.sun_elevation_deg = rng.uniform(4, 15);
+    l.cloud_cover = rng.uniform(0.0, 0.2);
+  } else {
+    l.sun_elevation_deg = rng.uniform(20, 70);
+    l.cloud_cover = rng.uniform(0.8, 1.0);
+  }
+  l.sun_strength = 1.6 * rng.uniform(0.8, 1.2);
+  l.ambient = 0.4 * rng.uniform(0.8, 1.2);
+  return l;
+}
+
+// Camera mount and sensor jitter around the D435 defaults.
+render::CameraParams draw_camera(Rng& rng) {
+  render::CameraParams c;
+  c.mount.height_m += rng.uniform(-0.05, 0.05);
+  c.mount.pitch_deg += rng.uniform(-4, 4);
+  c.rgb_noise = rng.uniform(0, 3);
+  c.exposure = rng.uniform(0.85, 1.15);
+  c.depth_noise.sigma_at_1m_m = 0.002;
+  c.depth_noise.hole_fraction = 0.01;
+  return c;
+}
+
+// A robot-like pose: in a corridor, near its centerline, facing along it.
+geometry::Pose2 draw_pose(const field::Field& f, Rng& rng) {
+  const field::Corridor& c = f.corridors[rng.uniform_int(0, static_cast<int>(f.corridors.size()) - 1)];
+  const double s = rng.uniform(0, c.centerline.length());
+  const Eigen::Vector2d p = c.centerline.point_at(s), t = c.centerline.tangent_at(s);
+  const double lateral = std::clamp(rng.normal(0, 0.08), -0.2, 0.2);
+  const double yaw = std::atan2(t.y(), t.x()) + std::clamp(rng.normal(0, 0.12), -0.35, 0.35);
+  return {p.x() - t.y() * lateral, p.y() + t.x() * lateral, yaw};
+}
+
+}  // namespace
+
+int cmd_dataset(const Argv& argv) {
+  const auto args =
+      ArgParser("dataset",
+                "Renders a labelled segmentation dataset: NNNNNN_rgb.png, NNNNNN_mask.png (lavender = 255\n"
+                "from the exact labels), NNNNNN_depth.png (16-bit mm) and index.jsonl with each frame's\n"
+                "conditions (lighting, growth_stage, weeds, world), at robot-like poses in the corridors,\n"
+                "with randomised growth stage, flower colour, soil colour, weeds, sun and clouds, camera\n"
+                "height and pitch, and sensor noise. Frames cycle through the worlds, one field (and\n"
+                "one randomisation) per --frames-per-field frames.")
+          .repeated("--worlds", "FILE", "world spec (required; repeat for several)")
+          .option("--frames", "N", "frames to render (required)")
+          .option("--seed", "S", "seed of everything (default 1)")
+          .option("--out", "DIR", "output folder (required)")
+          .option("--frames-per-field", "N", "frames from each generated field (default 20)")
+          .option("--lighting", "LIST", "lighting kinds to draw from, comma-separated (default nominal,low_sun,overcast)")
+          .parse(argv);
+  if (!args) return kExitOk;
+  const auto& worlds = args->values("--worlds");
+  const auto out = args->value("--out");
+  if (worlds.empty()) throw InputError("lavender dataset: --worlds FILE is required");
+  if (!out) throw InputError("lavender dataset: --out DIR is required");
+  if (!args->value("--frames")) throw InputError("lavender dataset: --frames N is required");
+  const int frames = args->int_value_or("--frames", 0);
+  const int per_field = args->int_value_or("--frames-per-field", 20);
+  if (frames < 1) throw InputError("--frames: must be an integer >= 1, got " + std::to_string(frames));
+  if (per_field < 1) throw InputError("--frames-per-field: must be an integer >= 1, got " + std::to_string(per_field));
+  const std::string seed_text = args->value_or("--seed", "1");
+  if (seed_text.empty() || seed_text.find_first_not_of("0123456789") != std::string::npos) {
+    throw InputError("--seed: must be a non-negative integer, got " + seed_text);
+  }
+  const std::uint64_t seed = std::stoull(seed_text);
+  std::vector<std::string> lightings;
+  {
+    std::stringstream in(args->value_or("--lighting", "nominal,low_sun,overcast"));
+    for (std::string k; std::getline(in, k, ',');) {
+      if (std::find(kLightings.begin(), kLightings.end(), k) == kLightings.end()) {
+        throw InputError("--lighting: must list nominal, low_sun or overcast, got " + k);
+      }
+      lightings.push_back(k);
+    }
+  }
+  for (const auto& w : worlds) field::load_world(w);  // every world checked before any work
+
+  const std::filesystem::path dir = *out;
+  std::filesystem::create_directories(dir);
+  const Rng root(seed);
+  std::string index;
+  for (int first = 0, field_number = 0; first < frames; first += per_field, ++field_number) {
+    const std::string& world = worlds[field_number % worlds.size()];
+    Rng field_rng = root.stream("field " + std::to_string(field_number));
+    const FieldDraw draw = draw_field(field_rng);
+    const std::uint64_t field_seed = field_rng.next_u64() >> 16;  // readable in the index
+    // A drawn stage may not fit a narrow world's pitch; then keep the world's own.
+    field::WorldSpec spec;
+    try {
+      spec = field::load_world(world, draw.overrides);
+    } catch (const InputError&) {
+      std::vector<std::string> fallback(draw.overrides.begin() + 1, draw.overrides.end());
+      spec = field::load_world(world, fallback);
+    }
+    const std::filesystem::path beside = std::filesystem::path(world).parent_path() / ".." / "assets";
+    const field::Field f = field::generate_field(spec, field_seed, std::filesystem::exists(beside) ? beside : "assets");
+    render::Renderer renderer(f, render::load_model_meshes(f));
+    for (int i = first; i < std::min(frames, first + per_field); ++i) {
+      Rng rng = root.stream("frame " + std::to_string(i));
+      const std::string& kind = lightings[rng.uniform_int(0, static_cast<int>(lightings.size()) - 1)];
+      const render::LightingParams lighting = draw_lighting(kind, rng);
+      const render::CameraParams camera = draw_camera(rng);
+      const geometry::Pose2 pose = draw_pose(f, rng);
+      const std::uint64_t frame_seed = rng.next_u64();
+      const render::RgbdFrame frame = renderer.render_from_base(render::base_pose_on_terrain(f.terrain, pose), camera,
+                                                                lighting.at(0.0), frame_seed);
+      const std::string id = nn::frame_id(i);
+      const cv::Mat mask = frame.label == static_cast<int>(render::Label::kLavender);  // 0 / 255
+      io::write_rgb(nn::rgb_path(dir, id), frame.rgb);
+      io::write_gray(nn::mask_path(dir, id), mask);
+      io::write_depth_mm_png(nn::depth_path(dir, id), frame.depth_m);
+      nlohmann::json j = {
+          {"frame", id},
+          {"conditions",
+           {{"lighting", kind}, {"growth_stage", spec.plants.growth_stage}, {"weeds", draw.weeds}, {"world", spec.name}}},
+          {"world_file", world},
+          {"field_seed", field_seed},
+          {"frame_seed", frame_seed},
+          {"pose", {{"x", pose.x}, {"y", pose.y}, {"yaw", pose.yaw}}},
+          {"sun_elevation_deg", lighting.sun_elevation_deg},
+          {"cloud_cover", lighting.cloud_cover},
+          {"camera_height_m", camera.mount.height_m},
+          {"camera_pitch_deg", camera.mount.pitch_deg},
+          {"crop_share", cv::countNonZero(mask) / static_cast<double>(mask.total())}};
+      index += j.dump() + "\n";
+    }
+    std::cerr << "dataset: " << std::min(frames, first + per_field) << "/" << frames << " frames (" << spec.name
+              << ", " << spec.plants.growth_stage << ", weeds " << draw.weeds << ")\n";
+  }
+  // The index last and atomically: a folder with an index is complete.
+  io::write_file_atomic(dir / nn::kIndexFile, index);
+  std::cout << "wrote " << frames << " frames to " << dir.string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace lavender::app
