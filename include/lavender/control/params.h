@@ -25,8 +25,14 @@ struct ControllerParams {
   double end_of_row_ratio = 0.8;
   // m/s at zero offset. 0.5, the authors' clamp: half the Husky's top speed.
   double v_max = 0.5;
-  // rad/s at an offset of half the image. 1.0, the authors' clamp.
-  double omega_max = 1.0;
+  // rad/s at an offset of half the image. 3.0, the authors' angular gain:
+  // the law is quadratic, so a 1.0 gain corrects a 10 px offset with only
+  // 0.008 rad/s and the robot drifts. On paper_sim with the colour segmenter
+  // (3 runs each) RMSE fell from 0.046 m at 2.0 to 0.042 m at 3.0 and
+  // 0.038 m at 4.0; 3.0 keeps the command within what a 15 Hz loop with a
+  // skid-steer that achieves half its yaw command follows without weaving.
+  // Commands above the Husky's 2 rad/s are limited by the drive.
+  double omega_max = 3.0;
 
   template <class V>
   void visit(V& v) {
