@@ -146,8 +146,11 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
     }
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const RunEntry& e = entries[i];
-      config::Document doc = base;
-      doc.root = YAML::Clone(base.root);
+      // A deep copy: YAML::Node's operator= would write through to `base`.
+      config::Document doc;
+      doc.source = base.source;
+      doc.overridden = base.overridden;
+      doc.root.reset(YAML::Clone(base.root));
       for (const auto& [key, value] : variant.values) {
         apply_scenario_override(doc, key + "=" + value, file + ": sweep (" + variant.id + ")");
       }

@@ -1,0 +1,114 @@
+// Expanding scenarios into runs: run lists, per-run changes, sweeps, and the
+// routing of world-spec keys.
+#include "lavender/sim/plan.h"
+
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cli.h"
+#include "lavender/common/error.h"
+
+namespace lavender::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kRoot = LAVENDER_SOURCE_DIR;
+
+class PlanTest : public ::testing::Test {
+ protected:
+  testing::ScratchDir dir{"plan"};
+  Plan plan(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+    std::ofstream(dir / "s.yaml") << "world: {file: " << kRoot << "/worlds/paper_sim.yaml}\n" << yaml;
+    return make_plan(dir / "s.yaml", sets);
+  }
+};
+
+TEST_F(PlanTest, CountRunsAreSeededInTurnAndTakeCorridorsInTurn) {
+  const Plan p = plan("runs: {count: 3, seed: 10}\ncorridors: [0, 2]\n");
+  ASSERT_EQ(p.variants.size(), 1u);
+  const auto& runs = p.variants[0].runs;
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].seed, 10u);
+  EXPECT_EQ(runs[2].seed, 12u);
+  EXPECT_EQ(runs[0].corridor, 0);
+  EXPECT_EQ(runs[1].corridor, 2);
+  EXPECT_EQ(runs[2].corridor, 0);
+  EXPECT_EQ(runs[1].id, "run_01_seed_11");
+  EXPECT_EQ(p.name, "s");
+}
+
+TEST_F(PlanTest, PerRunChangesStayWithTheirRun) {
+  const Plan p = plan(
+      "runs:\n  list:\n"
+      "    - {seed: 1, set: [controller.window=5, world.rows.length_m=8]}\n"
+      "    - {seed: 2}\n");
+  const auto& runs = p.variants[0].runs;
+  EXPECT_EQ(runs[0].params.controller.window, 5);
+  EXPECT_EQ(runs[0].params.world.set, (std::vector<std::string>{"rows.length_m=8"}));
+  EXPECT_EQ(runs[1].params.controller.window, 3);
+  EXPECT_TRUE(runs[1].params.world.set.empty());
+  EXPECT_EQ(runs[0].config_used["controller"]["window"], 5);
+}
+
+TEST_F(PlanTest, WorldSpecKeysGoToWorldSet) {
+  const Plan p = plan("", {"world.rows.pitch_m=1.6", "world.seed=4"});
+  const auto& w = p.variants[0].runs[0].params.world;
+  EXPECT_EQ(w.seed, 4u);
+  EXPECT_EQ(w.set, (std::vector<std::string>{"rows.pitch_m=1.6"}));
+}
+
+TEST_F(PlanTest, GridSweepIsEveryCombination) {
+  const Plan p = plan(
+      "runs: {count: 2}\n"
+      "sweep:\n  keys:\n"
+      "    - {key: controller.depth_threshold_m, values: [1.0, 2.0, 3.0]}\n"
+      "    - {key: world.rows.pitch_m, values: [1.4, 1.6]}\n");
+  ASSERT_EQ(p.variants.size(), 6u);
+  EXPECT_EQ(p.run_count(), 12u);
+  EXPECT_EQ(p.variants[5].id, "variant_005");
+  EXPECT_EQ(p.variants[5].runs[1].params.controller.depth_threshold_m, 3.0);
+  EXPECT_EQ(p.variants[5].runs[1].params.world.set, (std::vector<std::string>{"rows.pitch_m=1.6"}));
+  EXPECT_EQ(p.sweep_keys, (std::vector<std::string>{"controller.depth_threshold_m", "world.rows.pitch_m"}));
+}
+
+TEST_F(PlanTest, RandomSweepIsSeeded) {
+  const std::string yaml =
+      "runs: {count: 1}\nsweep:\n  mode: random\n  samples: 4\n  seed: 9\n  keys:\n"
+      "    - {key: controller.window, min: 1, max: 6, integer: true}\n"
+      "    - {key: controller.v_max, min: 0.3, max: 0.8}\n";
+  const Plan a = plan(yaml), b = plan(yaml);
+  ASSERT_EQ(a.variants.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(a.variants[i].values, b.variants[i].values);
+    const auto& c = a.variants[i].runs[0].params.controller;
+    EXPECT_GE(c.window, 1);
+    EXPECT_LE(c.window, 6);
+    EXPECT_GE(c.v_max, 0.3);
+    EXPECT_LE(c.v_max, 0.8);
+  }
+}
+
+TEST_F(PlanTest, ErrorsNameTheFileAndKey) {
+  const auto error = [&](const std::string& yaml, const std::vector<std::string>& sets = {}) {
+    try {
+      plan(yaml, sets);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(error("sweep: {keys: [{key: controller.window}]}\n"),
+              HasSubstr("s.yaml: sweep.keys[0].values: must list at least one value in grid mode"));
+  EXPECT_THAT(error("sweep: {keys: [{key: controller.windw, values: [1]}]}\n"),
+              HasSubstr("s.yaml: sweep (variant_000): controller.windw: unknown key"));
+  EXPECT_THAT(error("loop: {camera_rate_hz: 7}\n"), HasSubstr("loop.camera_rate_hz: must divide physics.rate_hz"));
+  EXPECT_THAT(error("start: {lateral_m: {kind: uniform, min: 1, max: 0}}\n"), HasSubstr("start.lateral_m.max: must be >= min"));
+  EXPECT_THAT(error("", {"world.rows.pitch_m=-1"}), HasSubstr("rows.pitch_m"));
+  EXPECT_THAT(error("corridors: [3]\n"), HasSubstr("drives corridor 3 but"));
+}
+
+}  // namespace
+}  // namespace lavender::sim
