@@ -2,6 +2,7 @@
 // with tables, plots and a summary under results/<scenario>/.
 #include <chrono>
 #include <iostream>
+#include <set>
 
 #include <unistd.h>
 
@@ -65,8 +66,14 @@ int cmd_run(const Argv& argv) {
   if (jobs < 1) throw InputError("-j: must be >= 1, got " + std::to_string(jobs));
   // Everything is read and checked here, before any run starts.
   const sim::Plan plan = sim::make_plan(scenario, args->values("--set"));
+  // Each distinct segmenter is built once here: weights load, or a clear error.
+  std::set<std::string> checked;
   for (const auto& v : plan.variants) {
-    for (const auto& r : v.runs) make_segmenter(r.params.perception);  // weights load, or a clear error
+    for (const auto& r : v.runs) {
+      if (checked.insert(r.params.perception.segmenter + "|" + r.params.perception.model).second) {
+        make_segmenter(r.params.perception);
+      }
+    }
   }
   const fs::path out = args->value("--out") ? fs::path(*args->value("--out"))
                                             : sim::repository_root() / "results" / plan.name;

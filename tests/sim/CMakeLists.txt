@@ -5,3 +5,4 @@ lavender_test(plots_test SOURCES plots_test.cc DEPS lavender_sim opencv_imgcodec
 lavender_test(metrics_test SOURCES metrics_test.cc DEPS lavender_sim)
 lavender_test(loop_test SOURCES loop_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
 lavender_test(plan_test SOURCES plan_test.cc DEPS lavender_sim lavender_testing GTest::gmock)
+lavender_test(batch_test SOURCES batch_test.cc DEPS lavender_sim lavender_testing GTest::gmock)
