@@ -40,16 +40,9 @@ RunResult run_here(const RunPlan& run, const fs::path& run_dir, const SegmenterF
 namespace {
 
 RunResult failed_run(const RunPlan& plan, const std::string& reason) {
-  RunResult r;
-  r.index = plan.index;
-  r.id = plan.id;
-  r.type = plan.type;
-  r.seed = plan.seed;
-  r.corridor = plan.corridor;
+  RunResult r = named_result(plan);
   r.outcome = Outcome::kError;
-  r.success = false;
   r.reason = reason;
-  r.config_used = plan.config_used;
   return r;
 }
 

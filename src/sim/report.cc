@@ -10,6 +10,7 @@
 #include "csv.h"
 #include "lavender/common/error.h"
 #include "lavender/io/files.h"
+#include "lavender/sim/metrics.h"
 
 namespace lavender::sim {
 namespace {
@@ -156,12 +157,9 @@ BatchStats batch_stats(const std::vector<RunResult>& runs) {
     st.rmse_mean_m = st.rmse_std_m = kNaN;
     return st;
   }
-  double sum = 0;
-  for (double v : rmse) sum += v;
-  st.rmse_mean_m = sum / rmse.size();
-  double sq = 0;
-  for (double v : rmse) sq += (v - st.rmse_mean_m) * (v - st.rmse_mean_m);
-  st.rmse_std_m = rmse.size() > 1 ? std::sqrt(sq / (rmse.size() - 1)) : 0.0;
+  const MeanStd m = mean_std(rmse);
+  st.rmse_mean_m = m.mean;
+  st.rmse_std_m = m.std;
   return st;
 }
 

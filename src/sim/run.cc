@@ -70,10 +70,7 @@ struct Monitors {
 
 }  // namespace
 
-RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& renderer,
-                   perception::Segmenter& segmenter, const ProgressFn& progress) {
-  const auto wall0 = Clock::now();
-  const ScenarioParams& p = plan.params;
+RunResult named_result(const RunPlan& plan) {
   RunResult r;
   r.index = plan.index;
   r.id = plan.id;
@@ -81,6 +78,14 @@ RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& re
   r.seed = plan.seed;
   r.corridor = plan.corridor;
   r.config_used = plan.config_used;
+  return r;
+}
+
+RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& renderer,
+                   perception::Segmenter& segmenter, const ProgressFn& progress) {
+  const auto wall0 = Clock::now();
+  const ScenarioParams& p = plan.params;
+  RunResult r = named_result(plan);
 
   const field::Corridor& corridor = world.field.corridors.at(static_cast<std::size_t>(plan.corridor));
   const double row_length = corridor.centerline.length();

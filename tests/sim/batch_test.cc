@@ -19,12 +19,7 @@ using ::testing::HasSubstr;
 
 const std::string kRoot = LAVENDER_SOURCE_DIR;
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const std::filesystem::path& p) { return testing::read_text(p); }
 
 std::vector<RunPlan> two_short_runs() {
   Plan plan = make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=2", "runs.count=2"});

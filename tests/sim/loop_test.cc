@@ -18,12 +18,7 @@ using testing::ScratchDir;
 
 const std::string kRoot = LAVENDER_SOURCE_DIR;
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const std::filesystem::path& p) { return testing::read_text(p); }
 
 nlohmann::json summary(const std::filesystem::path& dir) { return nlohmann::json::parse(read(dir / "summary.json")); }
 

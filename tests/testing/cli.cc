@@ -20,6 +20,13 @@ ScratchDir::~ScratchDir() {
   std::filesystem::remove_all(path_, ignored);
 }
 
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 CommandResult run_lavender(const std::string& args) {
   const auto err_file = std::filesystem::temp_directory_path() /
                         ("lavender_test_stderr_" + std::to_string(::getpid()));

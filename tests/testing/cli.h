@@ -13,6 +13,9 @@ struct CommandResult {
   std::string err;     // standard error
 };
 
+// The whole content of a file ("" when it cannot be read).
+std::string read_text(const std::filesystem::path& file);
+
 // Runs `lavender ARGS` (ARGS is passed to the shell as written).
 CommandResult run_lavender(const std::string& args);
 

@@ -33,6 +33,10 @@ struct RunPlan {
   nlohmann::json config_used;       // params as JSON, defaults filled in
 };
 
+// A result that names its run (index, id, type, seed, corridor, configuration)
+// before anything has run: outcome kError until the run says otherwise.
+RunResult named_result(const RunPlan& plan);
+
 // Called about once per simulated second with the simulated time so far.
 using ProgressFn = std::function<void(double sim_seconds)>;
 
