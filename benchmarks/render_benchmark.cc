@@ -1,6 +1,9 @@
 // Milliseconds per frame of the camera (render + readback of colour, depth
 // and labels) in the middle of the largest shipped world, driving down the
-// middle corridor. Counters are the last frame's, shadow_tris the mean. Target on a 2-core CPU with llvmpipe: <= 3 ms at 224 x 224.
+// middle corridor. Counters are the last frame's, shadow_tris the mean.
+// Target on a 2-core CPU with llvmpipe: <= 3 ms at 224 x 224; depth_labels:1
+// is the depth-and-labels frame (RenderOutputs::kDepthLabels) that the oracle
+// segmenter's closed loop uses.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -52,13 +55,16 @@ void BM_RenderFrame(benchmark::State& state) {
   render::LightingParams lighting_params;
   lighting_params.shadows = state.range(2) != 0;
   const render::Lighting lighting = lighting_params.at(0);
+  // depth_labels: 1 asks for depth and labels only (the oracle segmenter's frame).
+  const render::RenderOutputs outputs =
+      state.range(3) != 0 ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll;
   // The poses first, so the loop times the camera alone.
   std::vector<Eigen::Isometry3d> poses;
   for (long i = 0; i < 120; ++i) poses.push_back(pose_at(w, i));
   std::uint64_t frame = 0;
   std::int64_t shadow_triangles = 0;
   for (auto _ : state) {
-    render::RgbdFrame f = w.renderer->render_from_base(poses[frame % poses.size()], camera, lighting, frame);
+    render::RgbdFrame f = w.renderer->render_from_base(poses[frame % poses.size()], camera, lighting, frame, outputs);
     benchmark::DoNotOptimize(f.depth_m.data);
     shadow_triangles += w.renderer->last_stats().shadow_triangles;
     ++frame;
@@ -71,10 +77,11 @@ void BM_RenderFrame(benchmark::State& state) {
 }
 
 BENCHMARK(BM_RenderFrame)
-    ->ArgNames({"w", "h", "shadows"})
-    ->Args({224, 224, 1})
-    ->Args({224, 224, 0})
-    ->Args({640, 480, 1})
+    ->ArgNames({"w", "h", "shadows", "depth_labels"})
+    ->Args({224, 224, 1, 0})
+    ->Args({224, 224, 0, 0})
+    ->Args({224, 224, 1, 1})
+    ->Args({640, 480, 1, 0})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()  // llvmpipe draws on its own threads too
     ->UseRealTime()

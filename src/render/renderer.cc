@@ -65,6 +65,32 @@ bool box_visible(const std::array<Plane, 6>& planes, const Eigen::AlignedBox3d& 
   return true;
 }
 
+// Meshes and soil come with display (sRGB) colours, as people pick them; the
+// shaders light in linear space.
+float decode_srgb(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+// Whether back faces can be skipped without changing the picture: every
+// triangle wound the same way round its neighbours (no directed edge used
+// twice) and outwards (positive signed volume). Open edges are allowed: the
+// lavender's dome is open at the ground and its stems at their ends, where
+// the camera does not look in.
+bool outward_oriented(const mesh::Mesh& m) {
+  std::vector<std::uint64_t> edges;
+  edges.reserve(m.indices.size());
+  double volume = 0;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const std::uint32_t i[3] = {m.indices[t], m.indices[t + 1], m.indices[t + 2]};
+    for (int k = 0; k < 3; ++k) edges.push_back(std::uint64_t(i[k]) << 32 | i[(k + 1) % 3]);
+    const Eigen::Vector3d a = m.positions[i[0]].cast<double>(), b = m.positions[i[1]].cast<double>(),
+                          c = m.positions[i[2]].cast<double>();
+    volume += a.dot(b.cross(c)) / 6;
+  }
+  std::sort(edges.begin(), edges.end());
+  return volume > 0 && std::adjacent_find(edges.begin(), edges.end()) == edges.end();
+}
+
 Eigen::Matrix4f to_float(const Eigen::Matrix4d& m) { return m.cast<float>(); }
 
 void check_gl(const char* where) {
@@ -85,18 +111,22 @@ void check_status(GLuint object, GLenum status, void (*get_iv)(GLuint, GLenum, G
   throw std::runtime_error("renderer: " + what + ": " + log);
 }
 
-GLuint compile(GLenum type, const char* source, const char* name) {
+// `source` and `more` (when given) are compiled as one text.
+GLuint compile(GLenum type, const char* source, const char* more, const char* name) {
   const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
+  const char* sources[] = {source, more};
+  glShaderSource(shader, more != nullptr ? 2 : 1, sources, nullptr);
   glCompileShader(shader);
   check_status(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
                std::string("shader ") + name + " does not compile");
   return shader;
 }
 
-GLuint link(const char* vertex, const char* fragment, const char* name) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, name);
+// The vertex shader is kScenePlace followed by `vertex_main`, or `vertex_main` alone.
+GLuint link(const char* vertex_place, const char* vertex_main, const char* fragment, const char* name) {
+  const GLuint vs = vertex_place != nullptr ? compile(GL_VERTEX_SHADER, vertex_place, vertex_main, name)
+                                            : compile(GL_VERTEX_SHADER, vertex_main, nullptr, name);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, nullptr, name);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -148,22 +178,25 @@ Eigen::Matrix4d orthographic(double half, double near, double far) {
   return p;
 }
 
-// The far level: a 25-triangle lathe around the coarse mesh (rings at half
-// and 85 % of its height and an apex), each ring as wide and coloured as the
-// mesh's vertices at that height. Beyond about 14 m a plant covers a few
-// pixels at 224 x 224, where the coarse mesh's 100 triangles cost four times
-// as much for the same pixels; its silhouette is the plant's, give or take
-// a pixel.
+// The far level: a 15-triangle lathe around the coarse mesh (a ring at its
+// base, one at 55 % of its height, where the dome is widest, and an apex),
+// each ring as wide and coloured as the mesh's vertices nearest that height.
+// Beyond about 7 m a plant covers under 15 x 10 pixels at 224 x 224, where
+// the coarse mesh's 100 triangles cost seven times as much for the same
+// pixels (llvmpipe's cost is per triangle, about 0.13 us, whatever its size);
+// its silhouette is the plant's, give or take a pixel. Outward-wound, so
+// back faces are culled.
 mesh::Mesh far_mesh(const mesh::Mesh& coarse) {
   constexpr int kSegments = 5;
   Eigen::AlignedBox3f box;
   for (const auto& p : coarse.positions) box.extend(p);
   const Eigen::Vector2f c = box.center().head<2>();
   const float z0 = box.min().z(), h = box.max().z() - z0;
-  const std::array<float, 4> heights = {0.0f, 0.5f, 0.85f, 1.0f};  // of h; the last is the apex
-  std::array<float, 4> radius{};
-  std::array<Eigen::Vector3f, 4> colour;
-  std::array<int, 4> count{};
+  constexpr std::size_t kHeights = 3;
+  const std::array<float, kHeights> heights = {0.0f, 0.55f, 1.0f};  // of h; the last is the apex
+  std::array<float, kHeights> radius{};
+  std::array<Eigen::Vector3f, kHeights> colour;
+  std::array<int, kHeights> count{};
   colour.fill(Eigen::Vector3f::Zero());
   for (std::size_t i = 0; i < coarse.positions.size(); ++i) {
     const Eigen::Vector3f& p = coarse.positions[i];
@@ -193,21 +226,21 @@ mesh::Mesh far_mesh(const mesh::Mesh& coarse) {
     for (int k = 0; k < kSegments; ++k) {
       const float a = float(2 * M_PI) * float(k) / kSegments;
       m.positions.emplace_back(c.x() + radius[r] * std::cos(a), c.y() + radius[r] * std::sin(a), z0 + heights[r] * h);
-      m.normals.push_back(Eigen::Vector3f(std::cos(a), std::sin(a), 0.3f * float(r)).normalized());
+      m.normals.push_back(Eigen::Vector3f(std::cos(a), std::sin(a), 0.5f * float(r)).normalized());
       m.colours.push_back(colour[r]);
     }
   }
   const auto apex = static_cast<std::uint32_t>(m.positions.size());
   m.positions.emplace_back(c.x(), c.y(), z0 + h);
   m.normals.emplace_back(0.0f, 0.0f, 1.0f);
-  m.colours.push_back(colour[3]);
+  m.colours.push_back(colour[kHeights - 1]);
   for (std::uint32_t r = 0; r + 2 < heights.size(); ++r) {
     for (std::uint32_t k = 0; k < kSegments; ++k) {
       const std::uint32_t a = r * kSegments + k, b = r * kSegments + (k + 1) % kSegments;
       m.indices.insert(m.indices.end(), {a, b, b + kSegments, a, b + kSegments, a + kSegments});
     }
   }
-  const std::uint32_t top = 2 * kSegments;
+  const std::uint32_t top = (kHeights - 2) * kSegments;
   for (std::uint32_t k = 0; k < kSegments; ++k) {
     m.indices.insert(m.indices.end(), {top + k, top + (k + 1) % kSegments, apex});
   }
@@ -220,6 +253,7 @@ struct Renderer::Gl {
   struct MeshGpu {
     GLuint vao = 0, vbo = 0, ibo = 0;
     GLsizei indices = 0;
+    bool cull = false;  // back faces skipped: closed and outward, see outward_oriented
   };
   struct ModelGpu {
     std::array<int, kLevels> mesh{};  // index into meshes
@@ -233,14 +267,23 @@ struct Renderer::Gl {
     double height = 0;
     InstanceData data;
   };
+  // A terrain chunk's index ranges per level: its surface, then its four
+  // skirts (towards -y, +y, -x, +x). A skirt is drawn only where it can
+  // show: towards a neighbour drawn at another stride (the two edges then
+  // differ and leave cracks) and at the field's border; between chunks at
+  // the same stride the edges share their vertices and close exactly.
   struct Chunk {
     Eigen::AlignedBox3d box;
     std::array<GLsizei, kTerrainLevels> count{};
     std::array<std::size_t, kTerrainLevels> offset{};  // bytes into the index buffer
+    std::array<std::array<GLsizei, 4>, kTerrainLevels> skirt_count{};
+    std::array<std::array<std::size_t, 4>, kTerrainLevels> skirt_offset{};
+    std::array<int, 4> neighbour{-1, -1, -1, -1};  // chunk index across each skirt's edge, -1 at the border
   };
   struct Draw {
     int mesh = 0;
     GLuint label = 0;
+    bool cull = false;
     std::size_t first = 0;  // instance index into the frame's instance buffer
     GLsizei count = 0;
   };
@@ -252,12 +295,13 @@ struct Renderer::Gl {
   // Terrain.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   std::vector<Chunk> chunks;
+  std::vector<int> chunk_level;  // per frame: the stride level of each chunk, -1 when culled
   // Programs and their uniforms.
-  GLuint scene = 0, shadow = 0, sky = 0, empty_vao = 0;
+  GLuint scene = 0, labels_only = 0, shadow = 0, sky = 0, empty_vao = 0;
   GLint u_view_proj = -1, u_light_view_proj = -1, u_label = -1, u_sun_dir = -1, u_sun_colour = -1,
         u_fill_colour = -1, u_bounce_colour = -1, u_haze_colour = -1, u_camera = -1, u_exposure = -1,
         u_use_shadow = -1, u_shadow_bias = -1, u_shadow = -1;
-  GLint s_view_proj = -1, s_light_view_proj = -1;
+  GLint s_view_proj = -1, l_view_proj = -1, l_label = -1;
   GLint k_forward = -1, k_right = -1, k_up = -1, k_zenith = -1, k_horizon = -1, k_sun_dir = -1, k_sun_glow = -1,
         k_exposure = -1;
   // Per-frame instance attributes.
@@ -296,6 +340,7 @@ struct Renderer::Gl {
     glDeleteBuffers(1, &instance_vbo);
     glDeleteProgram(scene);
     glDeleteProgram(shadow);
+    glDeleteProgram(labels_only);
     glDeleteProgram(sky);
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &colour_rb);
@@ -306,7 +351,7 @@ struct Renderer::Gl {
   }
 
   void build_programs();
-  int upload_mesh(const mesh::Mesh& m);
+  int upload_mesh(const mesh::Mesh& m, bool may_cull);
   void upload_models(const field::Field& field, const ModelMeshes& model_meshes);
   void upload_terrain(const field::Terrain& terrain);
   void ensure_framebuffer(int w, int h);
@@ -319,9 +364,10 @@ struct Renderer::Gl {
 };
 
 void Renderer::Gl::build_programs() {
-  scene = link(shaders::kSceneVertex, shaders::kSceneFragment, "scene");
-  shadow = link(shaders::kSceneVertex, shaders::kShadowFragment, "shadow");
-  sky = link(shaders::kSkyVertex, shaders::kSkyFragment, "sky");
+  scene = link(shaders::kScenePlace, shaders::kSceneVertex, shaders::kSceneFragment, "scene");
+  labels_only = link(shaders::kScenePlace, shaders::kPlaceVertex, shaders::kLabelFragment, "labels");
+  shadow = link(shaders::kScenePlace, shaders::kPlaceVertex, shaders::kShadowFragment, "shadow");
+  sky = link(nullptr, shaders::kSkyVertex, shaders::kSkyFragment, "sky");
   auto at = [](GLuint p, const char* name) { return glGetUniformLocation(p, name); };
   u_view_proj = at(scene, "u_view_proj");
   u_light_view_proj = at(scene, "u_light_view_proj");
@@ -337,7 +383,8 @@ void Renderer::Gl::build_programs() {
   u_shadow_bias = at(scene, "u_shadow_bias");
   u_shadow = at(scene, "u_shadow");
   s_view_proj = at(shadow, "u_view_proj");
-  s_light_view_proj = at(shadow, "u_light_view_proj");
+  l_view_proj = at(labels_only, "u_view_proj");
+  l_label = at(labels_only, "u_label");
   k_forward = at(sky, "u_forward");
   k_right = at(sky, "u_right");
   k_up = at(sky, "u_up");
@@ -350,7 +397,7 @@ void Renderer::Gl::build_programs() {
   glGenBuffers(1, &instance_vbo);
 }
 
-int Renderer::Gl::upload_mesh(const mesh::Mesh& m) {
+int Renderer::Gl::upload_mesh(const mesh::Mesh& m, bool may_cull) {
   if (m.indices.empty() || m.indices.size() % 3 != 0) {
     throw InputError(m.source + ": mesh has no triangles or an index count not a multiple of 3");
   }
@@ -373,7 +420,7 @@ int Renderer::Gl::upload_mesh(const mesh::Mesh& m) {
     const Eigen::Vector3f c = i < m.colours.size() ? m.colours[i] : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
     vertices[i] = {{m.positions[i].x(), m.positions[i].y(), m.positions[i].z()},
                    {normals[i].x(), normals[i].y(), normals[i].z()},
-                   {c.x(), c.y(), c.z()}};
+                   {decode_srgb(c.x()), decode_srgb(c.y()), decode_srgb(c.z())}};
   }
   MeshGpu g;
   glGenVertexArrays(1, &g.vao);
@@ -393,6 +440,7 @@ int Renderer::Gl::upload_mesh(const mesh::Mesh& m) {
   }
   glBindVertexArray(0);
   g.indices = static_cast<GLsizei>(m.indices.size());
+  g.cull = may_cull && outward_oriented(m);
   meshes.push_back(g);
   mesh_triangles.push_back(static_cast<std::int64_t>(m.indices.size() / 3));
   return static_cast<int>(meshes.size()) - 1;
@@ -422,14 +470,15 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
         continue;
       }
       for (const auto& p : mesh->positions) radii[m] = std::max(radii[m], (p.cast<double>() - centres[m]).norm());
-      model.mesh[std::size_t(l)] = upload_mesh(*mesh);
+      // Lavender is solid; weeds' blades and leaves are single-sided sheets.
+      model.mesh[std::size_t(l)] = upload_mesh(*mesh, field.models[m].kind == field::InstanceKind::kLavender);
       mesh_label.push_back(model.label);
       coarsest = mesh;
     }
     // Lavender is a compact bush that a lathe outlines well; a weed's blades
     // or leaves are not, and keep their coarse mesh.
     if (field.models[m].kind == field::InstanceKind::kLavender) {
-      model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest));
+      model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest), true);
       mesh_label.push_back(model.label);
     } else {
       model.mesh[kLevels - 1] = model.mesh[kLevels - 2];
@@ -480,7 +529,7 @@ void Renderer::Gl::upload_terrain(const field::Terrain& t) {
       const Eigen::Vector3f c = coloured ? t.colour[i] : Eigen::Vector3f(0.22f, 0.14f, 0.08f);
       vertices[i] = {{float(t.origin_x_m + ix * t.cell_m), float(t.origin_y_m + iy * t.cell_m), float(h(ix, iy))},
                      {float(n.x()), float(n.y()), float(n.z())},
-                     {c.x(), c.y(), c.z()}};
+                     {decode_srgb(c.x()), decode_srgb(c.y()), decode_srgb(c.z())}};
     }
   }
   std::vector<std::uint32_t> indices;
@@ -537,15 +586,30 @@ void Renderer::Gl::upload_terrain(const field::Terrain& t) {
             indices.insert(indices.end(), {a, b, lb, a, lb, la});
           }
         };
-        skirt_strip(xs, true, y0, low_bottom, x0);
-        skirt_strip(xs, true, y1, low_top, x0);
-        skirt_strip(ys, false, x0, low_left, y0);
-        skirt_strip(ys, false, x1, low_right, y0);
         chunk.count[level] = static_cast<GLsizei>(indices.size() - chunk.offset[level] / sizeof(std::uint32_t));
+        for (int e = 0; e < 4; ++e) {
+          const std::size_t start = indices.size();
+          if (e == 0) skirt_strip(xs, true, y0, low_bottom, x0);
+          if (e == 1) skirt_strip(xs, true, y1, low_top, x0);
+          if (e == 2) skirt_strip(ys, false, x0, low_left, y0);
+          if (e == 3) skirt_strip(ys, false, x1, low_right, y0);
+          chunk.skirt_offset[level][e] = start * sizeof(std::uint32_t);
+          chunk.skirt_count[level][e] = static_cast<GLsizei>(indices.size() - start);
+        }
       }
       chunks.push_back(chunk);
     }
   }
+  // Chunks run along x, then y: neighbours across the four edges.
+  const int ncx = (t.nx - 2) / kChunkCells + 1, ncy = (t.ny - 2) / kChunkCells + 1;
+  for (int j = 0; j < ncy; ++j) {
+    for (int i = 0; i < ncx; ++i) {
+      Chunk& c = chunks[std::size_t(j) * ncx + i];
+      c.neighbour = {j > 0 ? (j - 1) * ncx + i : -1, j + 1 < ncy ? (j + 1) * ncx + i : -1,
+                     i > 0 ? j * ncx + i - 1 : -1, i + 1 < ncx ? j * ncx + i + 1 : -1};
+    }
+  }
+  if (chunks.size() != std::size_t(ncx) * ncy) throw std::logic_error("renderer: terrain chunk grid miscounted");
   glGenVertexArrays(1, &terrain_vao);
   glGenBuffers(1, &terrain_vbo);
   glGenBuffers(1, &terrain_ibo);
@@ -642,6 +706,7 @@ void Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vect
     d.first = frame_instances.size();
     d.count = static_cast<GLsizei>(buckets[m].size());
     d.label = mesh_label[m];
+    d.cull = meshes[m].cull;
     for (const auto& [distance, i] : buckets[m]) frame_instances.push_back(instances[std::size_t(i)].data);
     out.push_back(d);
     nearest.push_back(buckets[m].front().first);
@@ -695,7 +760,8 @@ Renderer::~Renderer() {
 const ContextInfo& Renderer::context_info() const { return context_->info(); }
 
 RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const CameraParams& camera,
-                           const Lighting& lighting, std::uint64_t frame_seed) {
+                           const Lighting& lighting, std::uint64_t frame_seed, RenderOutputs outputs) {
+  const bool colour = outputs == RenderOutputs::kAll;
   context_->make_current();
   Gl& g = *gl_;
   stats_ = RenderStats{};
@@ -738,7 +804,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
 
   // The shadow map covers a square of ground ahead of the camera, centred on
   // a 1 m grid so that it can be kept while the camera moves within a cell.
-  const bool shadows = lighting.shadows && direct > 0 && sun.z() > 0.05;
+  const bool shadows = colour && lighting.shadows && direct > 0 && sun.z() > 0.05;
   Eigen::Matrix4d light_view_proj = Eigen::Matrix4d::Identity();
   double shadow_bias = 0;
   bool draw_shadow_map = false;
@@ -790,58 +856,93 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
     glPolygonOffset(1.5f, 2.0f);
     glUseProgram(g.shadow);
     glUniformMatrix4fv(g.s_view_proj, 1, GL_FALSE, lvp.data());
-    glUniformMatrix4fv(g.s_light_view_proj, 1, GL_FALSE, lvp.data());
     for (const auto& d : shadow_draws) stats_.shadow_triangles += g.draw(d), ++stats_.draw_calls;
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
   glViewport(0, 0, w, h);
+  // Depth and labels only: the colour attachment is left out of the draws.
+  const GLenum all_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  const GLenum label_buffers[] = {GL_NONE, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, colour ? all_buffers : label_buffers);
   const GLfloat black[] = {0, 0, 0, 1};
   const GLuint sky_label[] = {static_cast<GLuint>(Label::kSky), 0, 0, 0};
   const GLfloat far_depth = 1.0f;
-  glClearBufferfv(GL_COLOR, 0, black);
+  if (colour) glClearBufferfv(GL_COLOR, 0, black);
   glClearBufferuiv(GL_COLOR, 1, sky_label);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
   glDepthFunc(GL_LESS);
-  glUseProgram(g.scene);
-  glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, vp.data());
-  glUniformMatrix4fv(g.u_light_view_proj, 1, GL_FALSE, lvp.data());
-  glUniform3f(g.u_sun_dir, float(sun.x()), float(sun.y()), float(sun.z()));
-  glUniform3fv(g.u_sun_colour, 1, sun_colour.data());
-  glUniform3fv(g.u_fill_colour, 1, fill.data());
-  glUniform3fv(g.u_bounce_colour, 1, bounce.data());
-  glUniform3fv(g.u_haze_colour, 1, horizon.data());
-  glUniform3f(g.u_camera, float(eye.x()), float(eye.y()), float(eye.z()));
-  glUniform1f(g.u_exposure, float(camera.exposure));
-  glUniform1i(g.u_use_shadow, shadows ? 1 : 0);
-  glUniform1f(g.u_shadow_bias, float(shadow_bias));
-  glUniform1i(g.u_shadow, 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, g.shadow_tex);
+  GLint label_uniform = g.l_label;
+  if (colour) {
+    label_uniform = g.u_label;
+    glUseProgram(g.scene);
+    glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, vp.data());
+    glUniformMatrix4fv(g.u_light_view_proj, 1, GL_FALSE, lvp.data());
+    glUniform3f(g.u_sun_dir, float(sun.x()), float(sun.y()), float(sun.z()));
+    glUniform3fv(g.u_sun_colour, 1, sun_colour.data());
+    glUniform3fv(g.u_fill_colour, 1, fill.data());
+    glUniform3fv(g.u_bounce_colour, 1, bounce.data());
+    glUniform3fv(g.u_haze_colour, 1, horizon.data());
+    glUniform3f(g.u_camera, float(eye.x()), float(eye.y()), float(eye.z()));
+    glUniform1f(g.u_exposure, float(camera.exposure));
+    glUniform1i(g.u_use_shadow, shadows ? 1 : 0);
+    glUniform1f(g.u_shadow_bias, float(shadow_bias));
+    glUniform1i(g.u_shadow, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, g.shadow_tex);
+  } else {
+    glUseProgram(g.labels_only);
+    glUniformMatrix4fv(g.l_view_proj, 1, GL_FALSE, vp.data());
+  }
 
-  // Plants first: they hide much of the ground behind them.
+  // Plants first: they hide much of the ground behind them. Solid ones
+  // (lavender) skip their back faces, which front faces hide: about 40 % of
+  // their triangles, dropped at set-up before any binning or rasterising.
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
   for (const auto& d : camera_draws) {
-    glUniform1ui(g.u_label, d.label);
+    if (d.cull) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+    glUniform1ui(label_uniform, d.label);
     stats_.triangles += g.draw(d);
     ++stats_.draw_calls;
   }
+  // The terrain's skirts face one way only: no culling for it.
+  glDisable(GL_CULL_FACE);
 
   // Terrain: visible chunks, each at the stride its distance allows.
   g.chunk_counts.clear();
   g.chunk_offsets.clear();
-  for (const Gl::Chunk& c : g.chunks) {
+  g.chunk_level.assign(g.chunks.size(), -1);
+  for (std::size_t i = 0; i < g.chunks.size(); ++i) {
+    const Gl::Chunk& c = g.chunks[i];
     if (!box_visible(planes, c.box)) continue;
     const double d = c.box.exteriorDistance(eye) / (g.params.terrain_lod_m * lod_scale);
-    const int level = d < 1 ? 0 : std::min(kTerrainLevels - 1, 1 + static_cast<int>(std::floor(std::log2(d))));
-    g.chunk_counts.push_back(c.count[std::size_t(level)]);
-    g.chunk_offsets.push_back(reinterpret_cast<const void*>(c.offset[std::size_t(level)]));
-    stats_.terrain_triangles += c.count[std::size_t(level)] / 3;
+    g.chunk_level[i] = d < 1 ? 0 : std::min(kTerrainLevels - 1, 1 + static_cast<int>(std::floor(std::log2(d))));
+    ++stats_.terrain_chunks_drawn;
   }
-  stats_.terrain_chunks_drawn = static_cast<int>(g.chunk_counts.size());
+  auto add_range = [&](GLsizei count, std::size_t offset) {
+    if (count == 0) return;
+    g.chunk_counts.push_back(count);
+    g.chunk_offsets.push_back(reinterpret_cast<const void*>(offset));
+    stats_.terrain_triangles += count / 3;
+  };
+  for (std::size_t i = 0; i < g.chunks.size(); ++i) {
+    const int level = g.chunk_level[i];
+    if (level < 0) continue;
+    const Gl::Chunk& c = g.chunks[i];
+    const auto l = std::size_t(level);
+    add_range(c.count[l], c.offset[l]);
+    for (std::size_t e = 0; e < 4; ++e) {
+      const int n = c.neighbour[e];
+      if (n < 0 || (g.chunk_level[std::size_t(n)] >= 0 && g.chunk_level[std::size_t(n)] != level)) {
+        add_range(c.skirt_count[l][e], c.skirt_offset[l][e]);
+      }
+    }
+  }
   stats_.triangles += stats_.terrain_triangles;
   if (!g.chunk_counts.empty()) {
-    glUniform1ui(g.u_label, static_cast<GLuint>(Label::kSoil));
+    glUniform1ui(label_uniform, static_cast<GLuint>(Label::kSoil));
     glBindVertexArray(g.terrain_vao);
     // Instance attributes off: these constants make the placement the identity.
     glVertexAttrib4f(3, 0, 0, 0, 1);
@@ -852,53 +953,62 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
     ++stats_.draw_calls;
   }
 
-  // Sky where nothing was drawn: on the far plane, depth test only.
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  glUseProgram(g.sky);
-  const double tx = std::tan(camera.hfov_deg * kDegToRad / 2), ty = std::tan(camera.vfov_deg * kDegToRad / 2);
-  const Eigen::Vector3f fwd = axes.col(0).cast<float>(), right = (-axes.col(1) * tx).cast<float>(),
-                        up = (axes.col(2) * ty).cast<float>();
-  const Eigen::Vector3f glow = Eigen::Vector3f(1.0f, 0.95f, 0.85f) * static_cast<float>(direct);
-  glUniform3fv(g.k_forward, 1, fwd.data());
-  glUniform3fv(g.k_right, 1, right.data());
-  glUniform3fv(g.k_up, 1, up.data());
-  glUniform3fv(g.k_zenith, 1, zenith.data());
-  glUniform3fv(g.k_horizon, 1, horizon.data());
-  glUniform3f(g.k_sun_dir, float(sun.x()), float(sun.y()), float(sun.z()));
-  glUniform3fv(g.k_sun_glow, 1, glow.data());
-  glUniform1f(g.k_exposure, float(camera.exposure));
-  glBindVertexArray(g.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  ++stats_.draw_calls;
-  glDepthMask(GL_TRUE);
+  // Sky where nothing was drawn: on the far plane, depth test only. Its
+  // label is the clear value, so the depth-and-labels pass skips it.
+  if (colour) {
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glUseProgram(g.sky);
+    const double tx = std::tan(camera.hfov_deg * kDegToRad / 2), ty = std::tan(camera.vfov_deg * kDegToRad / 2);
+    const Eigen::Vector3f fwd = axes.col(0).cast<float>(), right = (-axes.col(1) * tx).cast<float>(),
+                          up = (axes.col(2) * ty).cast<float>();
+    const Eigen::Vector3f glow = Eigen::Vector3f(1.0f, 0.95f, 0.85f) * static_cast<float>(direct);
+    glUniform3fv(g.k_forward, 1, fwd.data());
+    glUniform3fv(g.k_right, 1, right.data());
+    glUniform3fv(g.k_up, 1, up.data());
+    glUniform3fv(g.k_zenith, 1, zenith.data());
+    glUniform3fv(g.k_horizon, 1, horizon.data());
+    glUniform3f(g.k_sun_dir, float(sun.x()), float(sun.y()), float(sun.z()));
+    glUniform3fv(g.k_sun_glow, 1, glow.data());
+    glUniform1f(g.k_exposure, float(camera.exposure));
+    glBindVertexArray(g.empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++stats_.draw_calls;
+    glDepthMask(GL_TRUE);
+  }
   glBindVertexArray(0);
 
-  // Read back the three buffers of the one framebuffer.
+  // Read back the buffers of the one framebuffer.
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
+  if (colour) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
+  }
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_BYTE, g.labels.data());
   glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth.data());
   check_gl("render");
 
   RgbdFrame frame;
-  frame.rgb.create(h, w, CV_8UC3);
+  if (colour) frame.rgb.create(h, w, CV_8UC3);
   frame.depth_m.create(h, w, CV_32F);
   frame.label.create(h, w, CV_8U);
   const double lo = camera.depth_min_m, hi = camera.depth_max_m;
   for (int r = 0; r < h; ++r) {
     // GL's rows run bottom-up.
     const std::size_t src = std::size_t(h - 1 - r) * w;
-    auto* rgb = frame.rgb.ptr<std::uint8_t>(r);
-    auto* dep = frame.depth_m.ptr<float>(r);
     std::copy_n(g.labels.data() + src, w, frame.label.ptr<std::uint8_t>(r));
+    if (colour) {
+      auto* rgb = frame.rgb.ptr<std::uint8_t>(r);
+      const std::uint8_t* p = g.rgba.data() + 4 * src;
+      for (int c = 0; c < w; ++c) {
+        rgb[3 * c] = p[4 * c];
+        rgb[3 * c + 1] = p[4 * c + 1];
+        rgb[3 * c + 2] = p[4 * c + 2];
+      }
+    }
+    auto* dep = frame.depth_m.ptr<float>(r);
     for (int c = 0; c < w; ++c) {
-      const std::uint8_t* p = g.rgba.data() + 4 * (src + c);
-      rgb[3 * c] = p[0];
-      rgb[3 * c + 1] = p[1];
-      rgb[3 * c + 2] = p[2];
       const double d = g.depth[src + c];
       // Window depth to distance along the optical axis (glDepthRange 0..1).
       const double z = d >= 1.0 ? 0.0 : 2 * near * far / (far + near - (2 * d - 1) * (far - near));
@@ -906,7 +1016,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
     }
   }
   add_depth_noise(frame.depth_m, camera, frame_seed);
-  add_rgb_noise(frame.rgb, camera, frame_seed);
+  if (colour) add_rgb_noise(frame.rgb, camera, frame_seed);
   return frame;
 }
 

@@ -6,19 +6,39 @@ namespace lavender::render::shaders {
 // Terrain, plants and weeds. Instance attributes place, turn, scale and tint
 // a model; the terrain draws with them disabled (identity constants).
 //
+// Every program that draws the scene places vertices with kScenePlace, and
+// gl_Position is invariant: the depth-and-labels program and the full one
+// give the same depth bit for bit.
+inline constexpr const char* kScenePlace = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 3) in vec4 i_position_scale;
+layout(location = 4) in vec4 i_cos_sin;
+uniform mat4 u_view_proj;
+invariant gl_Position;
+vec3 place() {
+  vec2 cs = i_cos_sin.xy;
+  vec3 p = a_position * i_position_scale.w;
+  return vec3(cs.x * p.x - cs.y * p.y, cs.y * p.x + cs.x * p.y, p.z) + i_position_scale.xyz;
+}
+)";
+
+// Position only: the depth-and-labels pass and the shadow map.
+inline constexpr const char* kPlaceVertex = R"(
+void main() {
+  gl_Position = u_view_proj * vec4(place(), 1.0);
+}
+)";
+
 // Lit per vertex, shadow look-up included: on llvmpipe the fragment shader
 // runs for every covered pixel of every layer of foliage, and moving the
 // lighting out of it, and keeping one varying, makes each of the many small
 // foliage triangles cheaper. Foliage is two-sided: a normal facing away from
-// the camera is turned towards it.
-inline constexpr const char* kSceneVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
+// the camera is turned towards it. Vertex colours arrive linear (decoded
+// from sRGB once, at upload).
+inline constexpr const char* kSceneVertex = R"(
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_colour;
-layout(location = 3) in vec4 i_position_scale;
-layout(location = 4) in vec4 i_cos_sin;
 layout(location = 5) in vec4 i_tint;
-uniform mat4 u_view_proj;
 uniform mat4 u_light_view_proj;
 uniform vec3 u_sun_dir;
 uniform vec3 u_sun_colour;      // direct irradiance, clouds applied
@@ -35,10 +55,6 @@ vec3 encode_srgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
-// Meshes and soil come with display (sRGB) colours, as people pick them.
-vec3 decode_srgb(vec3 c) {
-  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
-}
 vec3 shade(vec3 n, vec3 albedo, float lit, float haze) {
   float direct = max(dot(n, u_sun_dir), 0.0) * lit;
   float up = 0.5 + 0.5 * n.z;
@@ -46,9 +62,8 @@ vec3 shade(vec3 n, vec3 albedo, float lit, float haze) {
   return encode_srgb(mix(albedo * light, u_haze_colour, haze) * u_exposure);
 }
 void main() {
+  vec3 world = place();
   vec2 cs = i_cos_sin.xy;
-  vec3 p = a_position * i_position_scale.w;
-  vec3 world = vec3(cs.x * p.x - cs.y * p.y, cs.y * p.x + cs.x * p.y, p.z) + i_position_scale.xyz;
   vec3 n = normalize(vec3(cs.x * a_normal.x - cs.y * a_normal.y, cs.y * a_normal.x + cs.x * a_normal.y, a_normal.z));
   float lit = 1.0;
   if (u_use_shadow == 1) {
@@ -61,7 +76,7 @@ void main() {
   // Aerial haze, so that the far rows fade as they do outdoors.
   float haze = 1.0 - exp(-distance(world, u_camera) / 250.0);
   if (dot(n, u_camera - world) < 0.0) n = -n;
-  v_colour = shade(n, decode_srgb(a_colour) * i_tint.rgb, lit, haze);
+  v_colour = shade(n, a_colour * i_tint.rgb, lit, haze);
   gl_Position = u_view_proj * vec4(world, 1.0);
 }
 )";
@@ -73,6 +88,15 @@ layout(location = 0) out vec4 o_colour;
 layout(location = 1) out uint o_label;
 void main() {
   o_colour = vec4(v_colour, 1.0);
+  o_label = u_label;
+}
+)";
+
+// Labels only: the depth-and-labels pass (no colour attachment drawn).
+inline constexpr const char* kLabelFragment = R"(#version 330 core
+uniform uint u_label;
+layout(location = 1) out uint o_label;
+void main() {
   o_label = u_label;
 }
 )";

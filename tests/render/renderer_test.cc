@@ -203,6 +203,26 @@ TEST(Renderer, SamePoseTwiceGivesIdenticalBytes) {
   EXPECT_FALSE(same(a.rgb, other_seed.rgb));
 }
 
+TEST(Renderer, DepthLabelsOutputsMatchTheFullFrame) {
+  // The depth-and-labels frame (the oracle segmenter's) has no colour, and
+  // its depth and labels are the full frame's, byte for byte: the same
+  // geometry, culling and levels, and invariant positions in both programs.
+  PlantScene scene;
+  Renderer renderer(scene.field, scene.meshes);
+  const CameraParams camera;
+  const Lighting light = LightingParams{}.at(0);
+  for (const Eigen::Isometry3d& base : {base_pose(0.3, 0.1, 0, 0, 0, 0.05), base_pose(-1.0, 0.4, 0.02, 0.03, -0.02, -0.2)}) {
+    const RgbdFrame all = renderer.render_from_base(base, camera, light, 7);
+    const RgbdFrame dl = renderer.render_from_base(base, camera, light, 7, RenderOutputs::kDepthLabels);
+    EXPECT_TRUE(dl.rgb.empty());
+    ASSERT_EQ(dl.depth_m.size(), all.depth_m.size());
+    ASSERT_EQ(dl.label.size(), all.label.size());
+    EXPECT_TRUE(std::equal(all.depth_m.datastart, all.depth_m.dataend, dl.depth_m.datastart));
+    EXPECT_TRUE(std::equal(all.label.datastart, all.label.dataend, dl.label.datastart));
+    EXPECT_GT(cv::countNonZero(dl.label == static_cast<int>(Label::kLavender)), 100);
+  }
+}
+
 TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
   field::Field field = flat_field();
   ModelMeshes meshes;
@@ -220,17 +240,17 @@ TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
     return std::shared_ptr<const mesh::Mesh>(m);
   };
   const int model = add_model(field, meshes, field::InstanceKind::kLavender, {boxes(3), boxes(2), boxes(1)});
-  for (double x : {0.8, 3.0, 6.0, 12.0}) {
+  for (double x : {0.8, 2.0, 5.0, 12.0}) {
     field.plants.push_back(instance(field::InstanceKind::kLavender, model, {x, 0, 0}));
   }
   field.plants.push_back(instance(field::InstanceKind::kLavender, model, {-3.0, 0, 0}));  // behind
-  Renderer renderer(field, meshes);  // levels change at 1, 4 and 9 m
+  Renderer renderer(field, meshes);  // levels change at 1, 3 and 7 m
   renderer.render_from_base(Eigen::Isometry3d::Identity(), CameraParams{}, LightingParams{}.at(0), 1);
   const RenderStats& s = renderer.last_stats();
   EXPECT_EQ(s.instances_drawn, 4);
   EXPECT_EQ(s.instances_culled, 1);
-  // The far level is the renderer's own 25-triangle lathe.
-  EXPECT_EQ(s.triangles - s.terrain_triangles, 36 + 24 + 12 + 25);
+  // The far level is the renderer's own 15-triangle lathe.
+  EXPECT_EQ(s.triangles - s.terrain_triangles, 36 + 24 + 12 + 15);
   EXPECT_EQ(s.instances_per_level, (std::array<int, 4>{1, 1, 1, 1}));
   EXPECT_GT(s.terrain_triangles, 0);
 }

@@ -6,7 +6,10 @@
 // objects; the Field and the meshes stay the caller's, immutable and shared.
 // Per frame it culls instances against the view frustum on the CPU, picks
 // each instance's level of detail by distance, and draws each (model, level)
-// with one instanced call.
+// with one instanced call. Lavender meshes that are closed and wound
+// outwards (checked at upload) skip their back faces; weeds (single-sided
+// blades and leaves) and the terrain do not. Terrain chunks draw their
+// crack-hiding skirts only towards a neighbour at another stride.
 //
 // Threading: a Renderer owns its GL context (egl_context.h) and must be used
 // from one thread at a time; give each parallel run its own Renderer.
@@ -42,16 +45,19 @@ ModelMeshes load_model_meshes(const field::Field& field);
 // Quality settings: the trade between cost and fidelity. Keys under `render.`.
 struct RenderParams {
   // Distances are for the default 224-pixel D435 view and grow with the
-  // pixels per radian of larger images. On llvmpipe every visible triangle
-  // costs about 0.2 us, so the levels change early: at 1 m a mature plant
-  // spans about 100 px at 224, where the fine mesh (about 1,900 triangles)
-  // starts to show; at 4 m about 25 px, which the coarse one (about 100)
-  // fills; past 9 m under 12 px, for the renderer's own 25-triangle far level.
-  // Side by side at 224 x 224, these images and ones with 3 / 7 / 14 m look
-  // alike; the frame costs about 40 % of theirs.
+  // pixels per radian of larger images. On llvmpipe every triangle drawn
+  // costs about 0.13 us (set-up, binning, rasterising), nearly whatever its
+  // size, so the levels change early: at 1 m a mature plant spans about
+  // 100 px at 224, where the fine mesh (about 1,900 triangles) starts to
+  // show; at 3 m about 35 px, which the coarse one (about 100) fills; past
+  // 7 m under 15 px, for the renderer's own 15-triangle far level. Side by
+  // side at 224 x 224 these images and ones with 1 / 4 / 9 m look alike
+  // (mid-row plants a little more faceted); the frame costs about 15 % less.
+  // Terrain at 1 m (instead of 1.5) saves another 5 % but visibly smooths
+  // the ruts in the corridor.
   double lod_medium_m = 1.0;    // plants farther than this use the medium mesh
-  double lod_coarse_m = 4.0;    // farther than this the coarse one
-  double lod_far_m = 9.0;       // and farther than this the far level
+  double lod_coarse_m = 3.0;    // farther than this the coarse one
+  double lod_far_m = 7.0;       // and farther than this the far level
   double terrain_lod_m = 1.5;   // terrain chunks halve their resolution at 1, 2, 4, 8 times this distance
   int shadow_map_px = 512;      // side of the square shadow map: 2 cm texels over 10 m
   double shadow_extent_m = 10.0;// side of the ground square ahead of the camera that receives shadows
@@ -69,6 +75,14 @@ struct RenderParams {
   }
 };
 
+// What a render call produces. kAll: colour, depth and labels. kDepthLabels:
+// depth and labels only, for callers that never look at colour (the oracle
+// segmenter): no shadow map, no lighting, no sky shading, no colour
+// readback; RgbdFrame::rgb comes back empty. Depth and labels are the same
+// bytes as kAll's for the same pose (same culling, levels of detail and
+// invariant vertex positions).
+enum class RenderOutputs { kAll, kDepthLabels };
+
 class Renderer {
  public:
   // Creates its EGL context (DeviceChoice from LAVENDER_EGL_DEVICE by
@@ -82,14 +96,16 @@ class Renderer {
 
   // Renders the view from `world_from_camera` (camera.h's frame). The frame
   // seed drives the sensor noise only; with no noise configured it changes
-  // nothing.
+  // nothing. `outputs` picks the buffers (RenderOutputs above).
   RgbdFrame render(const Eigen::Isometry3d& world_from_camera, const CameraParams& camera,
-                   const Lighting& lighting, std::uint64_t frame_seed);
+                   const Lighting& lighting, std::uint64_t frame_seed,
+                   RenderOutputs outputs = RenderOutputs::kAll);
 
   // Convenience: the camera pose from the robot base's pose and the mount.
   RgbdFrame render_from_base(const Eigen::Isometry3d& world_from_base, const CameraParams& camera,
-                             const Lighting& lighting, std::uint64_t frame_seed) {
-    return render(world_from_camera(world_from_base, camera.mount), camera, lighting, frame_seed);
+                             const Lighting& lighting, std::uint64_t frame_seed,
+                             RenderOutputs outputs = RenderOutputs::kAll) {
+    return render(world_from_camera(world_from_base, camera.mount), camera, lighting, frame_seed, outputs);
   }
 
   const RenderStats& last_stats() const { return stats_; }
