@@ -49,7 +49,6 @@ geometry::Pose2 start_pose(const geometry::Polyline2& centerline, const StartPar
 // The monitors that end a run early (STYLE.md 5, 12).
 struct Monitors {
   const MonitorParams& p;
-  double row_length_m;
   std::deque<std::pair<double, double>> progress;  // (t, s) over the stuck window
   double no_gap_since_s = -1;
 
@@ -107,7 +106,11 @@ RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& re
   r.events.push_back({0.0, "start", {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}, {"corridor", plan.corridor}}});
   r.timing.setup_s = seconds_since(wall0);
 
-  Monitors monitors{p.monitors, row_length, {}, -1};
+  // The oracle reads labels and the controller depth: nothing reads colour,
+  // so the renderer skips shading, shadows and the colour readback.
+  const render::RenderOutputs outputs =
+      p.perception.segmenter == "oracle" ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll;
+  Monitors monitors{p.monitors, {}, -1};
   std::deque<std::pair<std::int64_t, physics::DriveCommand>> pending;  // (tick it takes effect, command)
   physics::DriveCommand in_force;
   control::Decision last;
@@ -122,7 +125,8 @@ RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& re
       render::RgbdFrame frame;
       {
         Stopwatch w(r.timing.render_s);
-        frame = renderer.render_from_base(state.world_from_base, p.camera, p.lighting.at(t), camera_rng.next_u64());
+        frame = renderer.render_from_base(state.world_from_base, p.camera, p.lighting.at(t), camera_rng.next_u64(),
+                                          outputs);
       }
       cv::Mat mask;
       const int pw = p.perception.width, ph = p.perception.height;
