@@ -3,14 +3,17 @@
 #include "lavender/common/error.h"
 #include "lavender/nn/nn_segmenter.h"
 #include "lavender/perception/label_segmenters.h"
+#include "lavender/sim/world.h"
 
 namespace lavender::app {
 
+// The weights `perception.model` names when it is empty: the shipped Small
+// model (see assets/models/README.md).
+constexpr const char* kDefaultModel = "assets/models/lavender_small.pt";
+
 std::unique_ptr<perception::Segmenter> make_segmenter(const perception::PerceptionParams& params) {
   if (params.segmenter == "nn") {
-    // No shipped weights yet (they need the renderer's dataset): a file must be named.
-    if (params.model.empty()) throw InputError("perception.model: nn needs a weights file (none shipped yet)");
-    return std::make_unique<nn::NnSegmenter>(params.model);
+    return std::make_unique<nn::NnSegmenter>(sim::resolve(params.model.empty() ? kDefaultModel : params.model));
   }
   return perception::make_basic_segmenter(params);
 }

@@ -40,7 +40,7 @@ struct PerceptionParams {
   std::string segmenter = "colour";
   int width = 224;   // the network's and the controller's input size
   int height = 224;
-  std::string model;  // nn weights file; empty = the shipped default
+  std::string model;  // nn weights file; empty = the shipped assets/models/lavender_small.pt
   ColourParams colour;
 
   template <class V>
