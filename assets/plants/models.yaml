@@ -6,7 +6,7 @@ models:
     kind: lavender
     group: young
     lods: [lavender_young_0_lod0.ply, lavender_young_0_lod1.ply, lavender_young_0_lod2.ply]
-    triangles: [1060, 300, 92]
+    triangles: [1060, 140, 51]
     height_m: 0.3026
     canopy_radius_m: 0.2017
     core_radius_m: 0.0400
@@ -14,7 +14,7 @@ models:
     kind: lavender
     group: young
     lods: [lavender_young_1_lod0.ply, lavender_young_1_lod1.ply, lavender_young_1_lod2.ply]
-    triangles: [1060, 300, 92]
+    triangles: [1060, 140, 51]
     height_m: 0.3200
     canopy_radius_m: 0.2045
     core_radius_m: 0.0400
@@ -22,7 +22,7 @@ models:
     kind: lavender
     group: young
     lods: [lavender_young_2_lod0.ply, lavender_young_2_lod1.ply, lavender_young_2_lod2.ply]
-    triangles: [1060, 300, 92]
+    triangles: [1060, 140, 51]
     height_m: 0.3357
     canopy_radius_m: 0.2039
     core_radius_m: 0.0400
@@ -30,7 +30,7 @@ models:
     kind: lavender
     group: mature
     lods: [lavender_mature_0_lod0.ply, lavender_mature_0_lod1.ply, lavender_mature_0_lod2.ply]
-    triangles: [1872, 444, 104]
+    triangles: [1872, 188, 55]
     height_m: 0.5221
     canopy_radius_m: 0.3201
     core_radius_m: 0.0700
@@ -38,7 +38,7 @@ models:
     kind: lavender
     group: mature
     lods: [lavender_mature_1_lod0.ply, lavender_mature_1_lod1.ply, lavender_mature_1_lod2.ply]
-    triangles: [1872, 444, 104]
+    triangles: [1872, 188, 55]
     height_m: 0.5496
     canopy_radius_m: 0.3201
     core_radius_m: 0.0700
@@ -46,7 +46,7 @@ models:
     kind: lavender
     group: mature
     lods: [lavender_mature_2_lod0.ply, lavender_mature_2_lod1.ply, lavender_mature_2_lod2.ply]
-    triangles: [1872, 444, 104]
+    triangles: [1872, 188, 55]
     height_m: 0.5774
     canopy_radius_m: 0.3201
     core_radius_m: 0.0700
@@ -54,7 +54,7 @@ models:
     kind: lavender
     group: blooming
     lods: [lavender_blooming_0_lod0.ply, lavender_blooming_0_lod1.ply, lavender_blooming_0_lod2.ply]
-    triangles: [1900, 444, 104]
+    triangles: [1900, 188, 55]
     height_m: 0.6456
     canopy_radius_m: 0.4365
     core_radius_m: 0.0800
@@ -62,7 +62,7 @@ models:
     kind: lavender
     group: blooming
     lods: [lavender_blooming_1_lod0.ply, lavender_blooming_1_lod1.ply, lavender_blooming_1_lod2.ply]
-    triangles: [1900, 444, 104]
+    triangles: [1900, 188, 55]
     height_m: 0.6788
     canopy_radius_m: 0.4365
     core_radius_m: 0.0800
@@ -70,7 +70,7 @@ models:
     kind: lavender
     group: blooming
     lods: [lavender_blooming_2_lod0.ply, lavender_blooming_2_lod1.ply, lavender_blooming_2_lod2.ply]
-    triangles: [1900, 444, 104]
+    triangles: [1900, 188, 55]
     height_m: 0.7132
     canopy_radius_m: 0.4365
     core_radius_m: 0.0800

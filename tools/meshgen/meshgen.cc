@@ -78,6 +78,30 @@ class Builder {
     }
   }
 
+  // Closed thin tetrahedron from `a` to `b` (4 triangles), widest at `at`:
+  // a stem and its flower spike in one shape that shows from every side under
+  // back-face culling. Colour runs from `c0` at `a` to `c` at the widest part.
+  void thin_tetra(const V3& a, const V3& b, float at, float r, const V3& c0, const V3& c) {
+    const V3 axis = (b - a).normalized();
+    V3 e1, e2;
+    frame(axis, e1, e2);
+    // Two side corners a quarter turn apart, centred on the axis.
+    const V3 w = a + at * (b - a) - (r / 3.0f) * (e1 + e2);
+    const V3 p[4] = {a, w + r * e1, w + r * e2, b};
+    const std::uint32_t v[4] = {vertex(p[0], c0), vertex(p[1], c), vertex(p[2], c * 0.95f), vertex(p[3], c * 1.1f)};
+    const V3 centre = (p[0] + p[1] + p[2] + p[3]) / 4.0f;
+    constexpr int faces[4][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+    for (const auto& f : faces) {
+      const V3 n = (p[f[1]] - p[f[0]]).cross(p[f[2]] - p[f[0]]);
+      // Wind each face outward (counter-clockwise seen from outside).
+      if (n.dot(p[f[0]] - centre) >= 0) {
+        tri(v[f[0]], v[f[1]], v[f[2]]);
+      } else {
+        tri(v[f[0]], v[f[2]], v[f[1]]);
+      }
+    }
+  }
+
   Mesh mesh;
 };
 
@@ -88,14 +112,17 @@ struct Stem {
 struct LavenderLod {
   int dome_rings, dome_segments, trunk_sides, branches, stems, stem_sides, spike_sides;
   float stem_radius, spike_radius;
+  bool thin;  // each stem (or spike) as one closed 4-triangle tetrahedron
 };
 
 // Fine, medium and coarse: the coarse one keeps the spikes where the fine
-// one has them, so the silhouette does not jump between levels.
+// one has them, so the silhouette does not jump between levels. Medium and
+// coarse draw each stem with its spike (coarse: the spike alone) as one thin
+// tetrahedron, a third of the triangles of a tube plus a spindle.
 constexpr LavenderLod kLavenderLods[3] = {
-    {6, 16, 6, 4, 0, 3, 4, 0.004f, 0.011f},
-    {3, 10, 5, 0, 0, 3, 3, 0.006f, 0.014f},
-    {2, 8, 4, 0, 0, 0, 3, 0.0f, 0.02f},
+    {6, 16, 6, 4, 0, 3, 4, 0.004f, 0.011f, false},
+    {3, 10, 5, 0, 0, 0, 0, 0.0f, 0.016f, true},
+    {2, 7, 3, 0, 0, 0, 0, 0.0f, 0.026f, true},
 };
 
 struct LavenderStyle {
@@ -109,13 +136,13 @@ LavenderStyle style_of(lavender::field::GrowthStage stage) {
   using lavender::field::GrowthStage;
   switch (stage) {
     case GrowthStage::kYoung:
-      return {{60, 20, 10}, 0, 20, 0.18f, V3(0.50f, 0.52f, 0.58f)};  // grey-green buds with a violet cast
+      return {{60, 20, 6}, 0, 20, 0.18f, V3(0.50f, 0.52f, 0.58f)};  // grey-green buds with a violet cast
     case GrowthStage::kMature:
-      return {{118, 32, 12}, 0, 28, 0.30f, V3(0.60f, 0.50f, 0.78f)};
+      return {{118, 32, 7}, 0, 28, 0.30f, V3(0.60f, 0.50f, 0.78f)};
     case GrowthStage::kBlooming:
-      return {{120, 32, 12}, 18, 58, 0.38f, V3(0.50f, 0.32f, 0.74f)};
+      return {{120, 32, 7}, 18, 58, 0.38f, V3(0.50f, 0.32f, 0.74f)};
   }
-  return {{118, 32, 12}, 0, 28, 0.30f, V3(0.60f, 0.50f, 0.78f)};
+  return {{118, 32, 7}, 0, 28, 0.30f, V3(0.60f, 0.50f, 0.78f)};
 }
 
 struct Made {
@@ -216,8 +243,20 @@ Made make_lavender(lavender::field::GrowthStage stage, int variant) {
       // Spread the subset over the whole list so coarse levels keep the outline.
       const Stem& st = stems[static_cast<std::size_t>(i) * stems.size() / count];
       const V3 spike_start = st.tip - style.spike_share * (st.tip - st.base) * (lod == 2 ? 1.4f : 1.0f);
-      if (L.stem_sides > 0) b.tube(st.base, spike_start, L.stem_radius, L.stem_radius * 0.8f, L.stem_sides, kStem * 0.9f, kStem);
       const float tone = static_cast<float>(rng.stream("tone").stream(std::to_string(i)).uniform(0.9, 1.1));
+      if (L.thin) {
+        if (lod == 1) {
+          // Stem and spike in one, widest where the spindle was (40 % up the spike).
+          // The base colour overshoots green so the stalk reads green up to the spike.
+          const V3 flower = style.flower * tone;
+          b.thin_tetra(st.base, st.tip, 1.0f - 0.6f * style.spike_share, L.spike_radius, 2.2f * kStem * 0.9f - 1.2f * flower,
+                       flower);
+        } else {
+          b.thin_tetra(spike_start, st.tip, 0.4f, L.spike_radius, style.flower * 0.85f * tone, style.flower * tone);
+        }
+        continue;
+      }
+      if (L.stem_sides > 0) b.tube(st.base, spike_start, L.stem_radius, L.stem_radius * 0.8f, L.stem_sides, kStem * 0.9f, kStem);
       b.spindle(spike_start, st.tip, L.spike_radius, L.spike_sides, style.flower * tone);
     }
     out.lods[lod] = std::move(b.mesh);
