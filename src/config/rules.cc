@@ -46,6 +46,12 @@ Rule<std::string> one_of(std::initializer_list<const char*> choices) {
             return std::find(list.begin(), list.end(), s) != list.end();
           }};
 }
+Rule<int> int_one_of(std::initializer_list<int> choices) {
+  std::vector<int> list(choices.begin(), choices.end());
+  std::string text = "must be one of";
+  for (std::size_t i = 0; i < list.size(); ++i) text += (i ? ", " : " ") + std::to_string(list[i]);
+  return {text, [list](int x) { return std::find(list.begin(), list.end(), x) != list.end(); }};
+}
 Rule<std::vector<double>> size_is(std::size_t n) {
   return {"must be a list of " + std::to_string(n) + " numbers",
           [n](const std::vector<double>& v) { return v.size() == n; }};

@@ -131,8 +131,11 @@ torch::Tensor InvertedResidualImpl::forward(const torch::Tensor& x) {
   return residual_ ? y + x : y;
 }
 
-LrasppNetImpl::LrasppNetImpl(const std::string& arch) {
+LrasppNetImpl::LrasppNetImpl(const std::string& arch, int low_stride) {
   if (arch != "large" && arch != "small") throw InputError("model arch: must be one of large, small, got " + arch);
+  if (low_stride != 4 && low_stride != 8) {
+    throw InputError("model low_stride: must be one of 4, 8, got " + std::to_string(low_stride));
+  }
   const std::vector<BlockSpec>& specs = arch == "large" ? large_blocks() : small_blocks();
   stem_ = register_module("stem", ConvBn(3, 16, 3, 2, 1, 1, Act::kHardswish));
   std::vector<int> stage_ends;  // torchvision's stage indices, counting the stem as 0
@@ -145,8 +148,9 @@ LrasppNetImpl::LrasppNetImpl(const std::string& arch) {
   const int high = 6 * high_in;  // the last 1 x 1 convolution's width (960 Large, 576 Small)
   last_ = register_module("last", ConvBn(high_in, high, 1, 1, 1, 1, Act::kHardswish));
   stage_ends.push_back(static_cast<int>(specs.size()));
-  // The low-level branch reads the fourth stage end from the top: stride 8.
-  low_block_ = stage_ends[stage_ends.size() - 4];
+  // The low-level branch reads the fourth stage end from the top (stride 8),
+  // or the fifth (stride 4).
+  low_block_ = stage_ends[stage_ends.size() - (low_stride == 8 ? 4 : 5)];
   const int low = specs[low_block_].out;
 
   constexpr int kInter = 128;
@@ -178,8 +182,9 @@ torch::Tensor LrasppNetImpl::forward(const torch::Tensor& input) {
                                  .mode(torch::kBilinear)
                                  .align_corners(false));
   };
-  h = bilinear(h, low.sizes().slice(2));
-  const torch::Tensor out = low_classifier_(low) + high_classifier_(h);
+  // The 1 x 1 classifier before the upsampling, which is linear too: the
+  // same sum, one channel upsampled instead of 128.
+  const torch::Tensor out = low_classifier_(low) + bilinear(high_classifier_(h), low.sizes().slice(2));
   return bilinear(out, input.sizes().slice(2));
 }
 
@@ -251,7 +256,7 @@ SegmentationModel::SegmentationModel(const ModelConfig& config, std::uint64_t se
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   torch::manual_seed(seed);  // initial weights are a function of the seed alone
-  impl->net = detail::LrasppNet(config.arch);
+  impl->net = detail::LrasppNet(config.arch, config.low_stride);
   impl->net->train();
   impl_ = std::move(impl);
 }
@@ -273,6 +278,7 @@ void SegmentationModel::save(const std::filesystem::path& file) const {
   torch::serialize::OutputArchive archive;
   archive.write("format", c10::IValue(std::string(kFormat)));
   archive.write("arch", c10::IValue(impl_->config.arch));
+  archive.write("low_stride", c10::IValue(static_cast<int64_t>(impl_->config.low_stride)));
   impl_->net->save(archive);
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   const std::filesystem::path tmp = file.string() + ".tmp";
@@ -300,7 +306,15 @@ SegmentationModel SegmentationModel::load(const std::filesystem::path& file) {
   if (impl->config.arch != "large" && impl->config.arch != "small") {
     throw InputError(file.string() + ": arch: must be one of large, small, got " + impl->config.arch);
   }
-  impl->net = detail::LrasppNet(impl->config.arch);
+  // Files from before low_stride was a choice have the paper's 8.
+  c10::IValue low_stride;
+  impl->config.low_stride = archive.try_read("low_stride", low_stride) && low_stride.isInt()
+                                ? static_cast<int>(low_stride.toInt())
+                                : 8;
+  if (impl->config.low_stride != 4 && impl->config.low_stride != 8) {
+    throw InputError(file.string() + ": low_stride: must be one of 4, 8, got " + std::to_string(impl->config.low_stride));
+  }
+  impl->net = detail::LrasppNet(impl->config.arch, impl->config.low_stride);
   try {
     impl->net->load(archive);
   } catch (const std::exception&) {

@@ -71,7 +71,7 @@ TORCH_MODULE(InvertedResidual);
 
 class LrasppNetImpl : public torch::nn::Module {
  public:
-  explicit LrasppNetImpl(const std::string& arch);
+  LrasppNetImpl(const std::string& arch, int low_stride);
   // x: N x 3 x H x W floats in [0, 1] (RGB), ideally channels-last.
   // Returns N x 1 x H x W logits.
   torch::Tensor forward(const torch::Tensor& x);

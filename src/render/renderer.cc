@@ -19,6 +19,8 @@ namespace lavender::render {
 namespace {
 
 constexpr int kLevels = 4;            // plant levels of detail: the model's three, and a far blob made here
+constexpr int kFirstBakedLevel = 2;   // the coarse and far levels are drawn from baked geometry
+constexpr int kBakedLevels = kLevels - kFirstBakedLevel;
 constexpr int kChunkCells = 16;       // terrain chunk side, in cells
 constexpr int kTerrainLevels = 5;     // strides 1, 2, 4, 8, 16
 constexpr double kDegToRad = M_PI / 180.0;
@@ -149,6 +151,23 @@ void vertex_attributes() {
 }
 
 // GL's eye frame from the camera frame: x right = -y, y up = z, looking down -z = x.
+// A vertex array with its vertex and index buffers, filled once. Leaves the
+// vertex array bound, for attributes to be added.
+void upload_indexed(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices, GLuint& vao,
+                    GLuint& vbo, GLuint& ibo) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glGenBuffers(1, &ibo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
+               GL_STATIC_DRAW);
+  vertex_attributes();
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+               indices.data(), GL_STATIC_DRAW);
+}
+
 Eigen::Matrix4d gl_from_camera() {
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   m(0, 1) = -1;
@@ -185,8 +204,11 @@ Eigen::Matrix4d orthographic(double half, double near, double far) {
 // the coarse mesh's 100 triangles cost seven times as much for the same
 // pixels (llvmpipe's cost is per triangle, about 0.13 us, whatever its size);
 // its silhouette is the plant's, give or take a pixel. Outward-wound, so
-// back faces are culled.
-mesh::Mesh far_mesh(const mesh::Mesh& coarse) {
+// back faces are culled. A lavender bush is compact and each ring reaches as
+// far as its farthest vertex; a weed's blades or leaves cover only part of
+// their hull, and its rings reach the vertices' mean distance instead.
+enum class Reach { kFarthest, kMean };
+mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach) {
   constexpr int kSegments = 5;
   Eigen::AlignedBox3f box;
   for (const auto& p : coarse.positions) box.extend(p);
@@ -194,7 +216,7 @@ mesh::Mesh far_mesh(const mesh::Mesh& coarse) {
   const float z0 = box.min().z(), h = box.max().z() - z0;
   constexpr std::size_t kHeights = 3;
   const std::array<float, kHeights> heights = {0.0f, 0.55f, 1.0f};  // of h; the last is the apex
-  std::array<float, kHeights> radius{};
+  std::array<float, kHeights> radius{}, radius_sum{};
   std::array<Eigen::Vector3f, kHeights> colour;
   std::array<int, kHeights> count{};
   colour.fill(Eigen::Vector3f::Zero());
@@ -207,11 +229,13 @@ mesh::Mesh far_mesh(const mesh::Mesh& coarse) {
       if (std::abs(t - heights[r]) < std::abs(t - heights[ring])) ring = r;
     }
     radius[ring] = std::max(radius[ring], (p.head<2>() - c).norm());
+    radius_sum[ring] += (p.head<2>() - c).norm();
     colour[ring] += i < coarse.colours.size() ? coarse.colours[i] : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
     ++count[ring];
   }
   for (std::size_t r = 0; r < heights.size(); ++r) {
     colour[r] = count[r] > 0 ? Eigen::Vector3f(colour[r] / float(count[r])) : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
+    if (reach == Reach::kMean && count[r] > 0) radius[r] = radius_sum[r] / float(count[r]);
   }
   // A ring no vertex came near takes its neighbours' size and colour.
   for (std::size_t r = 0; r < heights.size(); ++r) {
@@ -287,11 +311,42 @@ struct Renderer::Gl {
     std::size_t first = 0;  // instance index into the frame's instance buffer
     GLsizei count = 0;
   };
+  // Plants at the coarse and far levels are many and each covers a few
+  // pixels, and llvmpipe pays about 3 us per instance of an instanced draw
+  // whatever its size: 300 far plants cost 1.6 ms a frame as instances.
+  // Their meshes are baked into world space at start-up instead, one batch
+  // per level, label and culling, each instance a range of the batch's
+  // indices in instance order; a frame draws the visible ranges with one
+  // multi-draw per batch, neighbours in a row merged into one range.
+  struct Batch {
+    int level = kFirstBakedLevel;
+    GLuint label = 0;
+    bool cull = false;
+  };
+  struct BakedRange {
+    int batch = -1;
+    GLsizei count = 0;       // indices
+    std::size_t offset = 0;  // bytes into the baked index buffer
+  };
+  struct BatchDraw {
+    int batch = 0;
+    std::vector<GLsizei> counts;
+    std::vector<const void*> offsets;
+  };
+  // What one pass draws: instances front to back, then the baked batches.
+  struct DrawList {
+    std::vector<Draw> instanced;
+    std::vector<BatchDraw> baked;
+  };
 
   RenderParams params;
   std::vector<MeshGpu> meshes;
   std::vector<ModelGpu> models;
   std::vector<InstanceStatic> instances;
+  // Baked coarse and far levels.
+  GLuint baked_vao = 0, baked_vbo = 0, baked_ibo = 0;
+  std::vector<Batch> batches;
+  std::vector<std::array<BakedRange, kBakedLevels>> baked;  // per instance, per baked level
   // Terrain.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   std::vector<Chunk> chunks;
@@ -318,7 +373,6 @@ struct Renderer::Gl {
   Eigen::Vector3d shadow_sun{0, 0, 0};
   // Scratch, kept to avoid allocations per frame.
   std::vector<InstanceData> frame_instances;
-  std::vector<Draw> draws;
   std::vector<std::vector<std::pair<double, int>>> buckets;  // per mesh: (distance, instance index)
   std::vector<GLsizei> chunk_counts;
   std::vector<const void*> chunk_offsets;
@@ -326,6 +380,8 @@ struct Renderer::Gl {
   std::vector<float> depth;
   std::vector<std::int64_t> mesh_triangles;
   std::vector<GLuint> mesh_label;  // the label of the model a mesh belongs to
+  std::vector<std::vector<Vertex>> mesh_vertices;  // as uploaded, for baking
+  std::vector<std::vector<std::uint32_t>> mesh_indices;
 
   ~Gl() {
     for (MeshGpu& m : meshes) {
@@ -333,6 +389,9 @@ struct Renderer::Gl {
       glDeleteBuffers(1, &m.vbo);
       glDeleteBuffers(1, &m.ibo);
     }
+    glDeleteVertexArrays(1, &baked_vao);
+    glDeleteBuffers(1, &baked_vbo);
+    glDeleteBuffers(1, &baked_ibo);
     glDeleteVertexArrays(1, &terrain_vao);
     glDeleteBuffers(1, &terrain_vbo);
     glDeleteBuffers(1, &terrain_ibo);
@@ -353,14 +412,21 @@ struct Renderer::Gl {
   void build_programs();
   int upload_mesh(const mesh::Mesh& m, bool may_cull);
   void upload_models(const field::Field& field, const ModelMeshes& model_meshes);
+  void bake_levels();
   void upload_terrain(const field::Terrain& terrain);
   void ensure_framebuffer(int w, int h);
   void ensure_shadow_map();
-  // Appends to `out` the draws of the instances that pass `planes`, each at
-  // the level its distance from `eye` asks for, or all at `fixed_level`.
-  void collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale, int fixed_level,
-               std::vector<Draw>& out, std::array<int, 4>* level_counts);
-  std::int64_t draw(const Draw& d);  // returns the triangles drawn
+  // The draws of the instances that pass `planes`, each at the level its
+  // distance from `eye` asks for, or all at `fixed_level`.
+  DrawList collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale,
+                   int fixed_level, std::array<int, 4>* level_counts);
+  // Each draws with the bound program and returns the triangles drawn.
+  // draw_list sets `label_uniform` per draw (-1: none); with `cull` it culls
+  // the back faces of the meshes that allow it, and with `pipelined` it
+  // flushes between the instances and the batches (see render()).
+  std::int64_t draw(const Draw& d);
+  std::int64_t draw_batch(const BatchDraw& d);
+  std::int64_t draw_list(const DrawList& list, GLint label_uniform, bool cull, bool pipelined, int& draw_calls);
 };
 
 void Renderer::Gl::build_programs() {
@@ -423,17 +489,7 @@ int Renderer::Gl::upload_mesh(const mesh::Mesh& m, bool may_cull) {
                    {decode_srgb(c.x()), decode_srgb(c.y()), decode_srgb(c.z())}};
   }
   MeshGpu g;
-  glGenVertexArrays(1, &g.vao);
-  glGenBuffers(1, &g.vbo);
-  glGenBuffers(1, &g.ibo);
-  glBindVertexArray(g.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
-               GL_STATIC_DRAW);
-  vertex_attributes();
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
-               m.indices.data(), GL_STATIC_DRAW);
+  upload_indexed(vertices, m.indices, g.vao, g.vbo, g.ibo);
   for (GLuint a = 3; a <= 5; ++a) {
     glEnableVertexAttribArray(a);
     glVertexAttribDivisor(a, 1);
@@ -442,6 +498,8 @@ int Renderer::Gl::upload_mesh(const mesh::Mesh& m, bool may_cull) {
   g.indices = static_cast<GLsizei>(m.indices.size());
   g.cull = may_cull && outward_oriented(m);
   meshes.push_back(g);
+  mesh_vertices.push_back(std::move(vertices));
+  mesh_indices.push_back(m.indices);
   mesh_triangles.push_back(static_cast<std::int64_t>(m.indices.size() / 3));
   return static_cast<int>(meshes.size()) - 1;
 }
@@ -475,14 +533,9 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
       mesh_label.push_back(model.label);
       coarsest = mesh;
     }
-    // Lavender is a compact bush that a lathe outlines well; a weed's blades
-    // or leaves are not, and keep their coarse mesh.
-    if (field.models[m].kind == field::InstanceKind::kLavender) {
-      model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest), true);
-      mesh_label.push_back(model.label);
-    } else {
-      model.mesh[kLevels - 1] = model.mesh[kLevels - 2];
-    }
+    const bool lavender = field.models[m].kind == field::InstanceKind::kLavender;
+    model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest, lavender ? Reach::kFarthest : Reach::kMean), true);
+    mesh_label.push_back(model.label);
     models.push_back(model);
   }
   auto add = [&](const field::Instance& in) {
@@ -505,6 +558,60 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
   for (const auto& p : field.plants) add(p);
   for (const auto& w : field.weeds) add(w);
   buckets.resize(meshes.size());
+  bake_levels();
+}
+
+void Renderer::Gl::bake_levels() {
+  std::vector<Vertex> vertices;
+  std::vector<std::vector<std::uint32_t>> batch_indices;
+  baked.assign(instances.size(), {});
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const InstanceStatic& s = instances[i];
+    const InstanceData& d = s.data;
+    const float scale = d.position_scale[3], c = d.cos_sin[0], sn = d.cos_sin[1];
+    for (int level = kFirstBakedLevel; level < kLevels; ++level) {
+      const auto m = std::size_t(models[std::size_t(s.model)].mesh[std::size_t(level)]);
+      const Batch key{level, mesh_label[m], meshes[m].cull};
+      std::size_t b = 0;
+      while (b < batches.size() && !(batches[b].level == key.level && batches[b].label == key.label &&
+                                     batches[b].cull == key.cull)) {
+        ++b;
+      }
+      if (b == batches.size()) batches.push_back(key), batch_indices.emplace_back();
+      // The placement of the scene shader's place(), in float as there.
+      const auto base = static_cast<std::uint32_t>(vertices.size());
+      for (Vertex v : mesh_vertices[m]) {
+        const float px = v.position[0] * scale, py = v.position[1] * scale, pz = v.position[2] * scale;
+        v.position[0] = c * px - sn * py + d.position_scale[0];
+        v.position[1] = sn * px + c * py + d.position_scale[1];
+        v.position[2] = pz + d.position_scale[2];
+        const float nx = v.normal[0], ny = v.normal[1];
+        v.normal[0] = c * nx - sn * ny;
+        v.normal[1] = sn * nx + c * ny;
+        for (int k = 0; k < 3; ++k) v.colour[k] *= d.tint[k];
+        vertices.push_back(v);
+      }
+      std::vector<std::uint32_t>& out = batch_indices[b];
+      BakedRange& r = baked[i][std::size_t(level - kFirstBakedLevel)];
+      r.batch = static_cast<int>(b);
+      r.offset = out.size() * sizeof(std::uint32_t);  // within the batch, until the batches are joined
+      r.count = static_cast<GLsizei>(mesh_indices[m].size());
+      for (std::uint32_t k : mesh_indices[m]) out.push_back(base + k);
+    }
+  }
+  // One index buffer, batch after batch.
+  std::vector<std::uint32_t> indices;
+  std::vector<std::size_t> batch_start;
+  for (const auto& b : batch_indices) {
+    batch_start.push_back(indices.size() * sizeof(std::uint32_t));
+    indices.insert(indices.end(), b.begin(), b.end());
+  }
+  for (auto& levels : baked) {
+    for (BakedRange& r : levels) r.offset += batch_start[std::size_t(r.batch)];
+  }
+  if (vertices.empty()) return;
+  upload_indexed(vertices, indices, baked_vao, baked_vbo, baked_ibo);
+  glBindVertexArray(0);
 }
 
 void Renderer::Gl::upload_terrain(const field::Terrain& t) {
@@ -610,17 +717,7 @@ void Renderer::Gl::upload_terrain(const field::Terrain& t) {
     }
   }
   if (chunks.size() != std::size_t(ncx) * ncy) throw std::logic_error("renderer: terrain chunk grid miscounted");
-  glGenVertexArrays(1, &terrain_vao);
-  glGenBuffers(1, &terrain_vbo);
-  glGenBuffers(1, &terrain_ibo);
-  glBindVertexArray(terrain_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, terrain_vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
-               GL_STATIC_DRAW);
-  vertex_attributes();
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, terrain_ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
-               indices.data(), GL_STATIC_DRAW);
+  upload_indexed(vertices, indices, terrain_vao, terrain_vbo, terrain_ibo);
   glBindVertexArray(0);
 }
 
@@ -681,8 +778,11 @@ void Renderer::Gl::ensure_shadow_map() {
   }
 }
 
-void Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale,
-                           int fixed_level, std::vector<Draw>& out, std::array<int, 4>* level_counts) {
+Renderer::Gl::DrawList Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye,
+                                             double lod_scale, int fixed_level, std::array<int, 4>* level_counts) {
+  DrawList list;
+  list.baked.resize(batches.size());
+  for (std::size_t b = 0; b < batches.size(); ++b) list.baked[b].batch = static_cast<int>(b);
   for (auto& b : buckets) b.clear();
   const double medium = params.lod_medium_m * lod_scale, coarse = params.lod_coarse_m * lod_scale,
                far = params.lod_far_m * lod_scale;
@@ -691,12 +791,27 @@ void Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vect
     if (!sphere_visible(planes, s.centre, s.radius)) continue;
     const double d = (s.base - eye).norm();
     const int level = fixed_level >= 0 ? fixed_level : d < medium ? 0 : d < coarse ? 1 : d < far ? 2 : 3;
-    buckets[std::size_t(models[std::size_t(s.model)].mesh[std::size_t(level)])].emplace_back(d, static_cast<int>(i));
     if (level_counts != nullptr) ++(*level_counts)[std::size_t(level)];
+    if (level < kFirstBakedLevel) {
+      buckets[std::size_t(models[std::size_t(s.model)].mesh[std::size_t(level)])].emplace_back(d, static_cast<int>(i));
+      continue;
+    }
+    const BakedRange& r = baked[i][std::size_t(level - kFirstBakedLevel)];
+    BatchDraw& b = list.baked[std::size_t(r.batch)];
+    const auto end = [](const BatchDraw& bd) {
+      return reinterpret_cast<std::size_t>(bd.offsets.back()) + std::size_t(bd.counts.back()) * sizeof(std::uint32_t);
+    };
+    if (!b.counts.empty() && end(b) == r.offset) {
+      b.counts.back() += r.count;
+    } else {
+      b.counts.push_back(r.count);
+      b.offsets.push_back(reinterpret_cast<const void*>(r.offset));
+    }
   }
   // Front to back, within a draw and across draws: nearer surfaces fill the
   // depth buffer first, and llvmpipe skips shading what lies behind them.
-  const std::size_t first_draw = out.size();
+  // The baked batches come after, the coarse level before the far one.
+  std::vector<Draw>& out = list.instanced;
   std::vector<double> nearest;
   for (std::size_t m = 0; m < buckets.size(); ++m) {
     if (buckets[m].empty()) continue;
@@ -715,8 +830,12 @@ void Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vect
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return nearest[a] < nearest[b]; });
   std::vector<Draw> sorted;
-  for (std::size_t i : order) sorted.push_back(out[first_draw + i]);
-  std::copy(sorted.begin(), sorted.end(), out.begin() + static_cast<std::ptrdiff_t>(first_draw));
+  for (std::size_t i : order) sorted.push_back(out[i]);
+  out = std::move(sorted);
+  std::stable_sort(list.baked.begin(), list.baked.end(), [&](const BatchDraw& a, const BatchDraw& b) {
+    return batches[std::size_t(a.batch)].level < batches[std::size_t(b.batch)].level;
+  });
+  return list;
 }
 
 std::int64_t Renderer::Gl::draw(const Draw& d) {
@@ -734,6 +853,43 @@ std::int64_t Renderer::Gl::draw(const Draw& d) {
                         reinterpret_cast<void*>(base + offsetof(InstanceData, tint)));
   glDrawElementsInstanced(GL_TRIANGLES, m.indices, GL_UNSIGNED_INT, nullptr, d.count);
   return mesh_triangles[std::size_t(d.mesh)] * d.count;
+}
+
+std::int64_t Renderer::Gl::draw_batch(const BatchDraw& d) {
+  glBindVertexArray(baked_vao);
+  glMultiDrawElements(GL_TRIANGLES, d.counts.data(), GL_UNSIGNED_INT, d.offsets.data(),
+                      static_cast<GLsizei>(d.counts.size()));
+  std::int64_t indices = 0;
+  for (GLsizei c : d.counts) indices += c;
+  return indices / 3;
+}
+
+std::int64_t Renderer::Gl::draw_list(const DrawList& list, GLint label_uniform, bool cull, bool pipelined,
+                                     int& draw_calls) {
+  std::int64_t triangles = 0;
+  auto set = [&](GLuint label, bool closed) {
+    if (cull && closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+    if (label_uniform >= 0) glUniform1ui(label_uniform, label);
+  };
+  for (const Draw& d : list.instanced) {
+    set(d.label, d.cull);
+    triangles += draw(d);
+    ++draw_calls;
+  }
+  if (pipelined) glFlush();
+  // Baked vertices are in the world already: the instance attributes are
+  // off, and these constants make the placement the identity.
+  glVertexAttrib4f(3, 0, 0, 0, 1);
+  glVertexAttrib4f(4, 1, 0, 0, 0);
+  glVertexAttrib4f(5, 1, 1, 1, 1);
+  for (const BatchDraw& d : list.baked) {
+    if (d.counts.empty()) continue;
+    const Batch& b = batches[std::size_t(d.batch)];
+    set(b.label, b.cull);
+    triangles += draw_batch(d);
+    ++draw_calls;
+  }
+  return triangles;
 }
 
 Renderer::Renderer(const field::Field& field, const ModelMeshes& meshes, const RenderParams& params,
@@ -797,9 +953,9 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
   const Eigen::Vector3f sun_colour = Eigen::Vector3f(1.0f, 0.97f, 0.9f) * static_cast<float>(direct);
 
   g.frame_instances.clear();
-  std::vector<Gl::Draw> camera_draws, shadow_draws;
-  g.collect(planes, eye, lod_scale, -1, camera_draws, &stats_.instances_per_level);
-  for (const auto& d : camera_draws) stats_.instances_drawn += d.count;
+  const Gl::DrawList camera_draws = g.collect(planes, eye, lod_scale, -1, &stats_.instances_per_level);
+  Gl::DrawList shadow_draws;
+  for (int n : stats_.instances_per_level) stats_.instances_drawn += n;
   stats_.instances_culled = static_cast<int>(g.instances.size()) - stats_.instances_drawn;
 
   // The shadow map covers a square of ground ahead of the camera, centred on
@@ -834,7 +990,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
     if (draw_shadow_map) {
       // Every caster in the box at the coarse level, whatever the camera
       // sees: the map must not depend on where in the cell the camera is.
-      g.collect(frustum_planes(light_view_proj), eye, lod_scale, 2, shadow_draws, nullptr);
+      shadow_draws = g.collect(frustum_planes(light_view_proj), eye, lod_scale, 2, nullptr);
       g.shadow_valid = true;
       g.shadow_centre = cell;
       g.shadow_sun = sun;
@@ -856,7 +1012,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
     glPolygonOffset(1.5f, 2.0f);
     glUseProgram(g.shadow);
     glUniformMatrix4fv(g.s_view_proj, 1, GL_FALSE, lvp.data());
-    for (const auto& d : shadow_draws) stats_.shadow_triangles += g.draw(d), ++stats_.draw_calls;
+    stats_.shadow_triangles += g.draw_list(shadow_draws, -1, /*cull=*/false, /*pipelined=*/false, stats_.draw_calls);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
@@ -899,14 +1055,15 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
   // Plants first: they hide much of the ground behind them. Solid ones
   // (lavender) skip their back faces, which front faces hide: about 40 % of
   // their triangles, dropped at set-up before any binning or rasterising.
+  //
+  // The flushes after the near plants and after the far ones pipeline the
+  // frame: llvmpipe bins on this thread and rasterises a flushed part on its
+  // own threads, which then work while this one sets up the rest (-0.5 ms
+  // of 3.9 at 224 x 224 on 2 cores). On a GPU they cost next to nothing.
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  for (const auto& d : camera_draws) {
-    if (d.cull) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
-    glUniform1ui(label_uniform, d.label);
-    stats_.triangles += g.draw(d);
-    ++stats_.draw_calls;
-  }
+  stats_.triangles += g.draw_list(camera_draws, label_uniform, /*cull=*/true, /*pipelined=*/true, stats_.draw_calls);
+  glFlush();
   // The terrain's skirts face one way only: no culling for it.
   glDisable(GL_CULL_FACE);
 

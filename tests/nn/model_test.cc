@@ -34,14 +34,19 @@ TEST(SegmentationModel, ParameterCounts) {
   // parameters. With one class only the two 1 x 1 classifiers shrink:
   // low (40 -> 21 + bias) 861 -> 41 and high (128 -> 21 + bias) 2,709 -> 129,
   // 3,400 fewer.
-  EXPECT_EQ(SegmentationModel(ModelConfig{"large"}).parameter_count(), 3'221'538 - 3'400);
+  EXPECT_EQ(SegmentationModel(ModelConfig{"large", 8}).parameter_count(), 3'221'538 - 3'400);
   // Small has no torchvision counterpart; counted by hand from the paper's
   // Table 2 with the same head (low branch 24 channels at stride 8, high 576).
-  EXPECT_EQ(SegmentationModel(ModelConfig{"small"}).parameter_count(), 1'074'874);
+  EXPECT_EQ(SegmentationModel(ModelConfig{"small", 8}).parameter_count(), 1'074'874);
+  // At stride 4 the low-level classifier reads 24 channels (Large) or 16
+  // (Small) instead of 40 or 24; nothing else changes.
+  EXPECT_EQ(SegmentationModel(ModelConfig{"large", 4}).parameter_count(), 3'221'538 - 3'400 - 16);
+  EXPECT_EQ(SegmentationModel(ModelConfig{"small", 4}).parameter_count(), 1'074'874 - 8);
 }
 
-TEST(SegmentationModel, UnknownArchIsInputError) {
+TEST(SegmentationModel, UnknownArchOrStrideIsInputError) {
   EXPECT_THROW(SegmentationModel(ModelConfig{"medium"}), InputError);
+  EXPECT_THROW(SegmentationModel(ModelConfig{"small", 16}), InputError);
 }
 
 TEST(SegmentationModel, OutputHasTheInputsSize) {
@@ -78,12 +83,14 @@ TEST(SegmentationModel, InitialWeightsFollowTheSeed) {
 TEST(SegmentationModel, SaveLoadRoundTripIsExact) {
   const auto dir = fresh_dir("roundtrip");
   const cv::Mat rgb = toy_rgb(128, 4);
-  for (const char* arch : {"large", "small"}) {
-    const SegmentationModel model(ModelConfig{arch}, 11);
-    const auto file = dir / (std::string(arch) + ".pt");
+  for (const ModelConfig& config : {ModelConfig{"large", 4}, ModelConfig{"small", 4}, ModelConfig{"small", 8}}) {
+    const std::string arch = config.arch + "_" + std::to_string(config.low_stride);
+    const SegmentationModel model(config, 11);
+    const auto file = dir / (arch + ".pt");
     model.save(file);
     const SegmentationModel loaded = SegmentationModel::load(file);
-    EXPECT_EQ(loaded.config().arch, arch);
+    EXPECT_EQ(loaded.config().arch, config.arch);
+    EXPECT_EQ(loaded.config().low_stride, config.low_stride);
     EXPECT_EQ(loaded.parameter_count(), model.parameter_count());
     // Same machine, same kernels: bit-identical (across machines compare by IoU).
     EXPECT_EQ(cv::norm(model.predict_logits(rgb), loaded.predict_logits(rgb), cv::NORM_INF), 0.0) << arch;

@@ -9,7 +9,7 @@ namespace {
 
 TEST(LrasppNet, FoldedBatchNormGivesTheSameOutput) {
   torch::manual_seed(3);
-  LrasppNet net("small");
+  LrasppNet net("small", 4);
   {
     // Non-trivial batch-norm state: random affine terms, and running
     // statistics moved by a few training-mode passes.
@@ -40,7 +40,7 @@ TEST(LrasppNet, FoldedBatchNormGivesTheSameOutput) {
 TEST(LrasppNet, BatchNormMomentumIsNotTorchvisions) {
   // 0.01 leaves running statistics at their initial values for hundreds of
   // steps (FINDINGS.md); 0.1 tracks them within a few dozen.
-  LrasppNet net("large");
+  LrasppNet net("large", 4);
   int count = 0;
   for (const auto& m : net->modules(false)) {
     if (auto* bn = dynamic_cast<torch::nn::BatchNorm2dImpl*>(m.get())) {

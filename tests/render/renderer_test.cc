@@ -255,6 +255,52 @@ TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
   EXPECT_GT(s.terrain_triangles, 0);
 }
 
+TEST(Renderer, BakedLevelsArePlacedTintedAndLabelledLikeInstances) {
+  // Plants past the medium level come from geometry baked into the world at
+  // start-up, not from instances. With every level the same mesh, a turned,
+  // scaled and tinted plant and weed at 5 m (coarse, baked) must give the
+  // frame that the instanced path gives when the levels are pushed out.
+  field::Field field = flat_field();
+  ModelMeshes meshes;
+  const auto box = box_mesh(0.25, 0.15, 0.5);
+  const int plant = add_model(field, meshes, field::InstanceKind::kLavender, {box, box, box});
+  const int weed = add_model(field, meshes, field::InstanceKind::kWeed, {box, box, box});
+  field.plants.push_back(instance(field::InstanceKind::kLavender, plant, {5.0, 0.3, 0}, 0.6, 1.3));
+  field.plants.back().tint = {0.9f, 0.7f, 1.1f};
+  field.weeds.push_back(instance(field::InstanceKind::kWeed, weed, {5.2, -0.6, 0}, -0.4, 0.8));
+  RenderParams instanced;
+  instanced.lod_medium_m = instanced.lod_coarse_m = instanced.lod_far_m = 100;
+  Renderer baked_renderer(field, meshes), instanced_renderer(field, meshes, instanced);
+  const CameraParams camera = PlantScene::level_camera();
+  LightingParams light;
+  light.shadows = false;
+  const RgbdFrame baked = baked_renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
+  EXPECT_EQ(baked_renderer.last_stats().instances_per_level, (std::array<int, 4>{0, 0, 2, 0}));
+  const RgbdFrame reference =
+      instanced_renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
+  EXPECT_EQ(instanced_renderer.last_stats().instances_per_level, (std::array<int, 4>{2, 0, 0, 0}));
+  // Float placement on the CPU instead of the GPU: a pixel may flip at an
+  // edge, nothing more.
+  for (const Label l : {Label::kLavender, Label::kWeed}) {
+    const int n = cv::countNonZero(reference.label == static_cast<int>(l));
+    EXPECT_GT(n, 150);
+    EXPECT_NEAR(cv::countNonZero(baked.label == static_cast<int>(l)), n, 4);
+  }
+  EXPECT_LE(cv::countNonZero(baked.label != reference.label), 8);
+  cv::Mat both_plant = (baked.label == reference.label) & (reference.label >= static_cast<int>(Label::kLavender));
+  double worst_depth = 0, worst_colour = 0;
+  for (int v = 0; v < baked.label.rows; ++v) {
+    for (int u = 0; u < baked.label.cols; ++u) {
+      if (both_plant.at<std::uint8_t>(v, u) == 0) continue;
+      worst_depth = std::max(worst_depth, double(std::abs(depth_at(baked, v, u) - depth_at(reference, v, u))));
+      const cv::Vec3b a = baked.rgb.at<cv::Vec3b>(v, u), b = reference.rgb.at<cv::Vec3b>(v, u);
+      for (int k = 0; k < 3; ++k) worst_colour = std::max(worst_colour, std::abs(double(a[k]) - b[k]));
+    }
+  }
+  EXPECT_LT(worst_depth, kDepthTolerance);
+  EXPECT_LE(worst_colour, 2);  // the tint is baked in, not lost
+}
+
 TEST(Renderer, RejectsMeshesThatDoNotMatchTheModels) {
   PlantScene scene;
   scene.meshes.pop_back();

@@ -23,6 +23,7 @@ Rule<double> at_least(double lo);                // >= lo
 Rule<int> int_at_least(int lo);                  // >= lo
 Rule<int> int_in_range(int lo, int hi);          // lo <= x <= hi
 Rule<std::string> one_of(std::initializer_list<const char*> choices);
+Rule<int> int_one_of(std::initializer_list<int> choices);
 Rule<std::vector<double>> size_is(std::size_t n);
 
 }  // namespace lavender::config

@@ -25,10 +25,16 @@ namespace lavender::nn {
 
 struct ModelConfig {
   std::string arch = "large";  // backbone: "large" (MobileNetV3-Large) or "small" (MobileNetV3-Small)
+  // Stride of the LR-ASPP low-level branch, and so of the logits before the
+  // final upsampling: 8 as in the LR-ASPP paper, or 4, which resolves the
+  // thin flower spikes and stems (a 2-pixel spike is a quarter of an 8 x 8
+  // cell) for a few per cent more inference time.
+  int low_stride = 4;
 
   template <class V>
   void visit(V& v) {
     v("arch", arch, config::one_of({"large", "small"}));
+    v("low_stride", low_stride, config::int_one_of({4, 8}));
   }
 };
 
