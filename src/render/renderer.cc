@@ -18,8 +18,10 @@ namespace lavender::render {
 
 namespace {
 
-constexpr int kLevels = 4;            // plant levels of detail: the model's three, and a far blob made here
-constexpr int kFirstBakedLevel = 2;   // the coarse and far levels are drawn from baked geometry
+constexpr int kLevels = 5;            // plant levels of detail: the model's three, and far and distant blobs made here
+constexpr int kFirstBlobLevel = 3;    // the levels made here, and their lathes' segments
+constexpr std::array<int, 2> kBlobSegments = {5, 3};
+constexpr int kFirstBakedLevel = 2;   // the coarse, far and distant levels are drawn from baked geometry
 constexpr int kBakedLevels = kLevels - kFirstBakedLevel;
 constexpr int kChunkCells = 16;       // terrain chunk side, in cells
 constexpr int kTerrainLevels = 5;     // strides 1, 2, 4, 8, 16
@@ -197,19 +199,24 @@ Eigen::Matrix4d orthographic(double half, double near, double far) {
   return p;
 }
 
-// The far level: a 15-triangle lathe around the coarse mesh (a ring at its
-// base, one at 55 % of its height, where the dome is widest, and an apex),
-// each ring as wide and coloured as the mesh's vertices nearest that height.
-// Beyond about 7 m a plant covers under 15 x 10 pixels at 224 x 224, where
-// the coarse mesh's 100 triangles cost seven times as much for the same
-// pixels (llvmpipe's cost is per triangle, about 0.13 us, whatever its size);
-// its silhouette is the plant's, give or take a pixel. Outward-wound, so
-// back faces are culled. A lavender bush is compact and each ring reaches as
-// far as its farthest vertex; a weed's blades or leaves cover only part of
-// their hull, and its rings reach the vertices' mean distance instead.
+// The far and distant levels: a lathe of 3 x `segments` triangles around the
+// coarse mesh (a ring at its base, one at 55 % of its height, where the dome
+// is widest, and an apex), each ring as wide and coloured as the mesh's
+// vertices nearest that height. Beyond about 7 m a plant covers under 15 x 10
+// pixels at 224 x 224, where the coarse mesh's 55 triangles cost several
+// times as much for the same pixels (llvmpipe's cost is per triangle, whatever
+// its size); its silhouette is the plant's, give or take a pixel: 5 segments
+// there, 3 past 14 m (under 7 pixels), where a row start sees a thousand
+// plants. A polygon's mean width is its perimeter over pi (Cauchy): the rings
+// are widened by pi / (n sin(pi / n)) so that on average the silhouette is
+// the round bush's. Outward-wound, so back faces are culled. A lavender bush
+// is compact and each ring reaches as far as its farthest vertex; a weed's
+// blades or leaves cover only part of their hull, and its rings reach the
+// vertices' mean distance instead.
 enum class Reach { kFarthest, kMean };
-mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach) {
-  constexpr int kSegments = 5;
+mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach, int segments) {
+  const auto kSegments = static_cast<std::uint32_t>(segments);
+  const float widen = float(M_PI / (segments * std::sin(M_PI / segments)));
   Eigen::AlignedBox3f box;
   for (const auto& p : coarse.positions) box.extend(p);
   const Eigen::Vector2f c = box.center().head<2>();
@@ -237,6 +244,7 @@ mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach) {
     colour[r] = count[r] > 0 ? Eigen::Vector3f(colour[r] / float(count[r])) : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
     if (reach == Reach::kMean && count[r] > 0) radius[r] = radius_sum[r] / float(count[r]);
   }
+  for (float& r : radius) r *= widen;
   // A ring no vertex came near takes its neighbours' size and colour.
   for (std::size_t r = 0; r < heights.size(); ++r) {
     if (count[r] > 0) continue;
@@ -245,9 +253,9 @@ mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach) {
     colour[r] = colour[n];
   }
   mesh::Mesh m;
-  m.source = coarse.source + " (far level)";
+  m.source = coarse.source + " (" + std::to_string(segments) + "-segment far level)";
   for (std::size_t r = 0; r + 1 < heights.size(); ++r) {
-    for (int k = 0; k < kSegments; ++k) {
+    for (std::uint32_t k = 0; k < kSegments; ++k) {
       const float a = float(2 * M_PI) * float(k) / kSegments;
       m.positions.emplace_back(c.x() + radius[r] * std::cos(a), c.y() + radius[r] * std::sin(a), z0 + heights[r] * h);
       m.normals.push_back(Eigen::Vector3f(std::cos(a), std::sin(a), 0.5f * float(r)).normalized());
@@ -419,7 +427,7 @@ struct Renderer::Gl {
   // The draws of the instances that pass `planes`, each at the level its
   // distance from `eye` asks for, or all at `fixed_level`.
   DrawList collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye, double lod_scale,
-                   int fixed_level, std::array<int, 4>* level_counts);
+                   int fixed_level, std::array<int, kLevels>* level_counts);
   // Each draws with the bound program and returns the triangles drawn.
   // draw_list sets `label_uniform` per draw (-1: none); with `cull` it culls
   // the back faces of the meshes that allow it, and with `pipelined` it
@@ -521,7 +529,7 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
     for (const auto& p : model_meshes[m][0]->positions) box.extend(p.cast<double>());
     centres[m] = box.center();
     const mesh::Mesh* coarsest = nullptr;
-    for (int l = 0; l < kLevels - 1; ++l) {
+    for (int l = 0; l < kFirstBlobLevel; ++l) {
       const mesh::Mesh* mesh = model_meshes[m][std::size_t(l)] ? model_meshes[m][std::size_t(l)].get() : nullptr;
       if (mesh == nullptr) {
         model.mesh[std::size_t(l)] = model.mesh[std::size_t(l - 1)];
@@ -533,9 +541,11 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
       mesh_label.push_back(model.label);
       coarsest = mesh;
     }
-    const bool lavender = field.models[m].kind == field::InstanceKind::kLavender;
-    model.mesh[kLevels - 1] = upload_mesh(far_mesh(*coarsest, lavender ? Reach::kFarthest : Reach::kMean), true);
-    mesh_label.push_back(model.label);
+    const Reach reach = field.models[m].kind == field::InstanceKind::kLavender ? Reach::kFarthest : Reach::kMean;
+    for (int l = kFirstBlobLevel; l < kLevels; ++l) {
+      model.mesh[std::size_t(l)] = upload_mesh(far_mesh(*coarsest, reach, kBlobSegments[std::size_t(l - kFirstBlobLevel)]), true);
+      mesh_label.push_back(model.label);
+    }
     models.push_back(model);
   }
   auto add = [&](const field::Instance& in) {
@@ -779,18 +789,22 @@ void Renderer::Gl::ensure_shadow_map() {
 }
 
 Renderer::Gl::DrawList Renderer::Gl::collect(const std::array<Plane, 6>& planes, const Eigen::Vector3d& eye,
-                                             double lod_scale, int fixed_level, std::array<int, 4>* level_counts) {
+                                             double lod_scale, int fixed_level, std::array<int, kLevels>* level_counts) {
   DrawList list;
   list.baked.resize(batches.size());
   for (std::size_t b = 0; b < batches.size(); ++b) list.baked[b].batch = static_cast<int>(b);
   for (auto& b : buckets) b.clear();
-  const double medium = params.lod_medium_m * lod_scale, coarse = params.lod_coarse_m * lod_scale,
-               far = params.lod_far_m * lod_scale;
+  const std::array<double, kLevels - 1> starts = {params.lod_medium_m * lod_scale, params.lod_coarse_m * lod_scale,
+                                                 params.lod_far_m * lod_scale, params.lod_distant_m * lod_scale};
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const InstanceStatic& s = instances[i];
     if (!sphere_visible(planes, s.centre, s.radius)) continue;
     const double d = (s.base - eye).norm();
-    const int level = fixed_level >= 0 ? fixed_level : d < medium ? 0 : d < coarse ? 1 : d < far ? 2 : 3;
+    int level = fixed_level;
+    if (level < 0) {
+      level = 0;
+      while (level < kLevels - 1 && d >= starts[std::size_t(level)]) ++level;
+    }
     if (level_counts != nullptr) ++(*level_counts)[std::size_t(level)];
     if (level < kFirstBakedLevel) {
       buckets[std::size_t(models[std::size_t(s.model)].mesh[std::size_t(level)])].emplace_back(d, static_cast<int>(i));
@@ -896,10 +910,11 @@ Renderer::Renderer(const field::Field& field, const ModelMeshes& meshes, const R
                    DeviceChoice device)
     : context_(std::make_unique<EglContext>(device)), gl_(std::make_unique<Gl>()) {
   gl_->params = params;
-  if (params.lod_coarse_m < params.lod_medium_m || params.lod_far_m < params.lod_coarse_m) {
-    throw InputError("render: lod_medium_m <= lod_coarse_m <= lod_far_m must hold, got " +
+  if (params.lod_coarse_m < params.lod_medium_m || params.lod_far_m < params.lod_coarse_m ||
+      params.lod_distant_m < params.lod_far_m) {
+    throw InputError("render: lod_medium_m <= lod_coarse_m <= lod_far_m <= lod_distant_m must hold, got " +
                      std::to_string(params.lod_medium_m) + ", " + std::to_string(params.lod_coarse_m) + ", " +
-                     std::to_string(params.lod_far_m));
+                     std::to_string(params.lod_far_m) + ", " + std::to_string(params.lod_distant_m));
   }
   gl_->build_programs();
   gl_->upload_models(field, meshes);

@@ -240,18 +240,18 @@ TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
     return std::shared_ptr<const mesh::Mesh>(m);
   };
   const int model = add_model(field, meshes, field::InstanceKind::kLavender, {boxes(3), boxes(2), boxes(1)});
-  for (double x : {0.8, 2.0, 5.0, 12.0}) {
+  for (double x : {0.8, 2.0, 5.0, 12.0, 20.0}) {
     field.plants.push_back(instance(field::InstanceKind::kLavender, model, {x, 0, 0}));
   }
   field.plants.push_back(instance(field::InstanceKind::kLavender, model, {-3.0, 0, 0}));  // behind
-  Renderer renderer(field, meshes);  // levels change at 1, 3 and 7 m
+  Renderer renderer(field, meshes);  // levels change at 1, 3, 7 and 14 m
   renderer.render_from_base(Eigen::Isometry3d::Identity(), CameraParams{}, LightingParams{}.at(0), 1);
   const RenderStats& s = renderer.last_stats();
-  EXPECT_EQ(s.instances_drawn, 4);
+  EXPECT_EQ(s.instances_drawn, 5);
   EXPECT_EQ(s.instances_culled, 1);
-  // The far level is the renderer's own 15-triangle lathe.
-  EXPECT_EQ(s.triangles - s.terrain_triangles, 36 + 24 + 12 + 15);
-  EXPECT_EQ(s.instances_per_level, (std::array<int, 4>{1, 1, 1, 1}));
+  // The far and distant levels are the renderer's own 15- and 9-triangle lathes.
+  EXPECT_EQ(s.triangles - s.terrain_triangles, 36 + 24 + 12 + 15 + 9);
+  EXPECT_EQ(s.instances_per_level, (std::array<int, 5>{1, 1, 1, 1, 1}));
   EXPECT_GT(s.terrain_triangles, 0);
 }
 
@@ -269,16 +269,16 @@ TEST(Renderer, BakedLevelsArePlacedTintedAndLabelledLikeInstances) {
   field.plants.back().tint = {0.9f, 0.7f, 1.1f};
   field.weeds.push_back(instance(field::InstanceKind::kWeed, weed, {5.2, -0.6, 0}, -0.4, 0.8));
   RenderParams instanced;
-  instanced.lod_medium_m = instanced.lod_coarse_m = instanced.lod_far_m = 100;
+  instanced.lod_medium_m = instanced.lod_coarse_m = instanced.lod_far_m = instanced.lod_distant_m = 100;
   Renderer baked_renderer(field, meshes), instanced_renderer(field, meshes, instanced);
   const CameraParams camera = PlantScene::level_camera();
   LightingParams light;
   light.shadows = false;
   const RgbdFrame baked = baked_renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
-  EXPECT_EQ(baked_renderer.last_stats().instances_per_level, (std::array<int, 4>{0, 0, 2, 0}));
+  EXPECT_EQ(baked_renderer.last_stats().instances_per_level, (std::array<int, 5>{0, 0, 2, 0, 0}));
   const RgbdFrame reference =
       instanced_renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
-  EXPECT_EQ(instanced_renderer.last_stats().instances_per_level, (std::array<int, 4>{2, 0, 0, 0}));
+  EXPECT_EQ(instanced_renderer.last_stats().instances_per_level, (std::array<int, 5>{2, 0, 0, 0, 0}));
   // Float placement on the CPU instead of the GPU: a pixel may flip at an
   // edge, nothing more.
   for (const Label l : {Label::kLavender, Label::kWeed}) {

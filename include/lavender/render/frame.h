@@ -22,7 +22,7 @@ struct RenderStats {
   std::int64_t terrain_triangles = 0; // the terrain's part of `triangles` (skirts included)
   std::int64_t shadow_triangles = 0;  // shadow-map pass
   int instances_drawn = 0;            // plants and weeds in the camera pass
-  std::array<int, 4> instances_per_level{};  // of those, at the fine, medium, coarse and far level
+  std::array<int, 5> instances_per_level{};  // of those, at the fine, medium, coarse, far and distant level
   int instances_culled = 0;           // outside the view frustum
   int terrain_chunks_drawn = 0;
   int draw_calls = 0;                 // both passes

@@ -50,7 +50,9 @@ struct RenderParams {
   // size, so the levels change early: at 1 m a mature plant spans about
   // 100 px at 224, where the fine mesh (about 1,900 triangles) starts to
   // show; at 3 m about 35 px, which the coarse one (about 100) fills; past
-  // 7 m under 15 px, for the renderer's own 15-triangle far level. Side by
+  // 7 m under 15 px, for the renderer's own 15-triangle far level, and past
+  // 14 m under 7 px, for a 9-triangle one (a row start sees a thousand
+  // plants there: -0.9 ms of 4.2 for that frame). Side by
   // side at 224 x 224 these images and ones with 1 / 4 / 9 m look alike
   // (mid-row plants a little more faceted); the frame costs about 15 % less.
   // Terrain at 0.75 m (instead of 1.5) halves its triangles and saves 0.4 ms
@@ -58,7 +60,8 @@ struct RenderParams {
   // faceted past a metre, under a pixel at 224.
   double lod_medium_m = 1.0;    // plants farther than this use the medium mesh
   double lod_coarse_m = 3.0;    // farther than this the coarse one
-  double lod_far_m = 7.0;       // and farther than this the far level
+  double lod_far_m = 7.0;       // farther than this the far level
+  double lod_distant_m = 14.0;  // and farther than this the distant one
   double terrain_lod_m = 0.75;  // terrain chunks halve their resolution at 1, 2, 4, 8 times this distance
   int shadow_map_px = 512;      // side of the square shadow map: 2 cm texels over 10 m
   double shadow_extent_m = 10.0;// side of the ground square ahead of the camera that receives shadows
@@ -69,6 +72,7 @@ struct RenderParams {
     v("lod_medium_m", lod_medium_m, config::positive());
     v("lod_coarse_m", lod_coarse_m, config::positive());
     v("lod_far_m", lod_far_m, config::positive());
+    v("lod_distant_m", lod_distant_m, config::positive());
     v("terrain_lod_m", terrain_lod_m, config::positive());
     v("shadow_map_px", shadow_map_px, config::int_in_range(64, 8192));
     v("shadow_extent_m", shadow_extent_m, config::positive());
