@@ -305,7 +305,10 @@ json run_entry(const RunResult& r) {
           {"reason", r.reason},
           {"brushes", r.metrics.brushes},
           {"sim_seconds", r.sim_seconds},
-          {"wall_seconds", r.wall_seconds}};
+          {"wall_seconds", r.wall_seconds},
+          // The closed loop's own: loading the world and starting the
+          // renderer (timing.setup_s in result.json) are not in wall_seconds.
+          {"real_time_factor", r.wall_seconds > 0 ? json(r.sim_seconds / r.wall_seconds) : json()}};
 }
 
 json summary_json(const std::vector<RunResult>& runs, const json& config_given, const json& config_used,

@@ -149,9 +149,10 @@ TEST(SummaryJson, ExactlyTheRequiredTopLevelKeys) {
   ASSERT_EQ(j["per_run"].size(), 3u);
   const auto& e = j["per_run"][1];
   for (const char* k : {"seed", "path_m", "rmse_m", "success", "reason", "brushes", "id", "type", "corridor",
-                        "rmse_samples", "sim_seconds", "wall_seconds"}) {
+                        "rmse_samples", "sim_seconds", "wall_seconds", "real_time_factor"}) {
     EXPECT_TRUE(e.contains(k)) << k;
   }
+  EXPECT_DOUBLE_EQ(e["real_time_factor"].get<double>(), runs[1].sim_seconds / runs[1].wall_seconds);
   EXPECT_EQ(e["seed"], 2);
   EXPECT_EQ(e["rmse_m"], 0.073);
   // Each fake run spends 0.5 s rendering over 100 frames: 5 ms per frame.
