@@ -127,12 +127,13 @@
     <axis xyz="0 1 0"/>
   </joint>
 
-  <!-- RealSense D435 on a mast at the front, 0.60 m above the ground, pitched
-       15 degrees down so the near rows fill the lower part of the image. -->
+  <!-- RealSense D435 on a mast at the front, 0.55 m above the ground, pitched
+       15 degrees down so the near rows fill the lower part of the image. The
+       renderer's default camera.mount is this pose (tests/sim/mount_test.cc). -->
   <link name="camera_mast_link">
     <visual>
-      <origin xyz="0 0 0.1" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.015" length="0.2"/></geometry>
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.16"/></geometry>
       <material name="grey"/>
     </visual>
   </link>
@@ -151,7 +152,7 @@
   <joint name="camera_joint" type="fixed">
     <parent link="base_link"/>
     <child link="camera_link"/>
-    <origin xyz="0.42 0 0.435" rpy="0 0.2618 0"/>
+    <origin xyz="0.40 0 0.385" rpy="0 0.2617994 0"/>
   </joint>
 
   <!-- Optical frame (z forward, x right, y down), as the RealSense driver names it. -->

@@ -39,7 +39,7 @@ TEST(UrdfModel, LoadsTheProjectsHusky) {
   EXPECT_NEAR(wheel.inertia_in_link(1, 1), 0.03539, 1e-6);
   const int camera = m.find_link("camera_link");
   ASSERT_GE(camera, 0);
-  EXPECT_NEAR(m.base_from_link(camera).translation().z(), 0.60, 1e-9);
+  EXPECT_NEAR(m.base_from_link(camera).translation().z(), 0.55, 1e-9);
   for (const auto& link : m.links) {
     for (const auto& v : link.visuals) {
       if (v.shape.kind == ShapeKind::kMesh) {

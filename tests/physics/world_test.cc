@@ -194,10 +194,10 @@ TEST(PhysicsWorld, CameraLinkFollowsTheBase) {
   const int camera = husky().find_link("camera_link");
   ASSERT_GE(camera, 0);
   const Eigen::Vector3d p = w.world_from_link(camera).translation();
-  // 0.42 m ahead of the base (now along +y), 0.60 m above the ground.
+  // 0.40 m ahead of the base (now along +y), 0.55 m above the ground.
   EXPECT_NEAR(p.x(), 2.0, 0.01);
-  EXPECT_NEAR(p.y(), 1.0 + 0.42, 0.01);
-  EXPECT_NEAR(p.z(), 0.60, 0.01);
+  EXPECT_NEAR(p.y(), 1.0 + 0.40, 0.01);
+  EXPECT_NEAR(p.z(), 0.55, 0.01);
 }
 
 TEST(PhysicsWorld, RealHuskyUrdfLoadsAndDrives) {
