@@ -18,7 +18,7 @@ start:
 monitors:
   time_limit_s: 120
 perception:
-  segmenter: colour
+  segmenter: nn
 lighting:
   cloud_cover: 0.5
 runs:

@@ -18,4 +18,4 @@ runs:
 monitors:
   time_limit_s: 60
 perception:
-  segmenter: colour
+  segmenter: nn

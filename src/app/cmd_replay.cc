@@ -46,7 +46,7 @@ int cmd_replay(const Argv& argv) {
                                         "frames (NNNNNN_rgb.png, NNNNNN_depth.png in 16-bit mm, NNNNNN_mask.png)\n"
                                         "in index order, printing one JSON object per frame.")
                         .positional("DIR", "folder of recorded frames")
-                        .option("--segmenter", "mask|colour|nn", "how masks are made (default: perception.segmenter, colour)")
+                        .option("--segmenter", "mask|colour|nn", "how masks are made (default: perception.segmenter, nn)")
                         .option("--config", "FILE", "YAML file with controller: and perception: sections")
                         .repeated("--set", "KEY=VALUE", "override one key, e.g. controller.window=5")
                         .option("--overlay", "DIR", "write a picture of each frame's decision there")

@@ -247,7 +247,7 @@ TEST(Replay, ColourSegmenterAndOverlays) {
     cv::imwrite((dir / ("00000" + std::to_string(t) + "_rgb.png")).string(), bgr);
     cv::imwrite((dir / ("00000" + std::to_string(t) + "_depth.png")).string(), depth);
   }
-  const auto r = run_lavender("replay " + dir.path().string() + " --overlay " + (dir / "overlay").string());
+  const auto r = run_lavender("replay " + dir.path().string() + " --segmenter colour --overlay " + (dir / "overlay").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto lines = lines_of(r.out);
   ASSERT_EQ(lines.size(), 2u);

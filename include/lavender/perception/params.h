@@ -37,7 +37,7 @@ struct ColourParams {
 struct PerceptionParams {
   // mask: recorded masks (replay only); oracle: the renderer's exact labels;
   // colour: the HSV baseline; nn: the MobileNetV3 + LR-ASPP network.
-  std::string segmenter = "colour";
+  std::string segmenter = "nn";  // as in the paper
   int width = 224;   // the network's and the controller's input size
   int height = 224;
   std::string model;  // nn weights file; empty = the shipped assets/models/lavender_small.pt
