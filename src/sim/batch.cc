@@ -1,6 +1,7 @@
 #include "lavender/sim/batch.h"
 
 #include <cerrno>
+#include <fcntl.h>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -20,13 +21,14 @@
 namespace lavender::sim {
 namespace fs = std::filesystem;
 
-RunResult run_here(const RunPlan& run, const fs::path& run_dir, const SegmenterFactory& make_segmenter) {
+RunResult run_here(const RunPlan& run, const fs::path& run_dir, const SegmenterFactory& make_segmenter,
+                   const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto world = load_world(run.params.world, run.params.robot, run.seed);
   render::Renderer renderer(world->field, world->meshes, run.params.render);
   auto segmenter = make_segmenter(run.params.perception);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  RunResult r = simulate(*world, run, renderer, *segmenter);
+  RunResult r = simulate(*world, run, renderer, *segmenter, progress);
   r.timing.setup_s += setup;
   const auto t1 = std::chrono::steady_clock::now();
   write_run_files(run_dir, r, run.params.loop.trajectory_every_ticks);
@@ -47,11 +49,16 @@ RunResult failed_run(const RunPlan& plan, const std::string& reason) {
 }
 
 // The child's side: run, write, report how it went through the exit status.
-[[noreturn]] void child_main(const RunPlan& plan, const fs::path& run_dir, const SegmenterFactory& make_segmenter) {
+// `progress_fd` gets the simulated seconds so far, as doubles, about once a
+// simulated second; a full pipe drops an update rather than wait.
+[[noreturn]] void child_main(const RunPlan& plan, const fs::path& run_dir, const SegmenterFactory& make_segmenter,
+                             int progress_fd) {
   int status = 0;
   try {
     fs::create_directories(run_dir);
-    run_here(plan, run_dir, make_segmenter);
+    run_here(plan, run_dir, make_segmenter, [progress_fd](double sim_seconds) {
+      [[maybe_unused]] const ssize_t n = ::write(progress_fd, &sim_seconds, sizeof sim_seconds);
+    });
   } catch (const std::exception& e) {
     try {
       io::write_file_atomic(run_dir / "error.txt", std::string(e.what()) + "\n");
@@ -78,16 +85,22 @@ class Progress {
     ++done_;
     sim_done_ += r.sim_seconds;
     if (bar_) {
-      draw();
+      draw(0);
       return;
     }
     std::fprintf(stderr, "[%zu/%zu] %s: %s%s, rmse %.3f m, path %.2f m, %.1f s simulated\n", done_, total_,
                  r.id.c_str(), r.reason.c_str(), resumed ? " (resumed)" : "", r.metrics.rmse_m, r.metrics.path_m,
                  r.sim_seconds);
   }
-  void draw() const {
+  // The runs in flight have simulated `running_sim_s` so far.
+  void running(double running_sim_s) const {
+    if (bar_) draw(running_sim_s);
+  }
+
+ private:
+  void draw(double running_sim_s) const {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    const double sim = sim_done_;
+    const double sim = sim_done_ + running_sim_s;
     const int width = 30;
     const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
     std::fprintf(stderr, "\r[%s%s] %zu/%zu runs  %.1f s simulated  %.1fx real time ",
@@ -97,7 +110,6 @@ class Progress {
     std::fflush(stderr);
   }
 
- private:
   std::size_t total_, done_ = 0;
   bool bar_;
   double sim_done_ = 0;
@@ -129,7 +141,12 @@ std::vector<RunResult> run_batch(const std::vector<RunPlan>& runs, const fs::pat
     todo.push_back(i);
   }
 
-  std::map<pid_t, std::size_t> children;  // pid -> run
+  struct Child {
+    std::size_t run = 0;
+    int progress_fd = -1;  // read end of the child's progress pipe
+    double sim_s = 0;      // simulated so far, as last reported
+  };
+  std::map<pid_t, Child> children;
   std::size_t next = 0;
   const int jobs = std::max(1, options.jobs);
   std::fflush(nullptr);  // nothing buffered may be written twice by the children
@@ -140,24 +157,55 @@ std::vector<RunResult> run_batch(const std::vector<RunPlan>& runs, const fs::pat
       std::error_code ec;
       fs::remove(run_dir / "result.json", ec);
       fs::remove(run_dir / "error.txt", ec);
+      int fds[2];
+      if (::pipe2(fds, O_CLOEXEC) != 0) {
+        results[i] = failed_run(runs[i], std::string("error: pipe failed: ") + std::strerror(errno));
+        continue;
+      }
+      ::fcntl(fds[1], F_SETFL, O_NONBLOCK);
       const pid_t pid = ::fork();
       if (pid < 0) {
         results[i] = failed_run(runs[i], std::string("error: fork failed: ") + std::strerror(errno));
+        ::close(fds[0]);
+        ::close(fds[1]);
         continue;
       }
-      if (pid == 0) child_main(runs[i], run_dir, make_segmenter);
-      children[pid] = i;
+      if (pid == 0) {
+        ::close(fds[0]);
+        child_main(runs[i], run_dir, make_segmenter, fds[1]);
+      }
+      ::close(fds[1]);
+      children[pid] = {i, fds[0]};
     }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
+    if (children.empty()) continue;
+    // Progress until a child's pipe closes: it has exited (or is exiting).
+    std::vector<pollfd> polled;
+    std::vector<pid_t> pids;
+    for (const auto& [pid, child] : children) polled.push_back({child.progress_fd, POLLIN, 0}), pids.push_back(pid);
+    if (::poll(polled.data(), polled.size(), -1) < 0) {
       if (errno == EINTR) continue;
       break;
     }
-    const auto it = children.find(pid);
-    if (it == children.end()) continue;
-    const std::size_t i = it->second;
-    children.erase(it);
+    pid_t ended = -1;
+    for (std::size_t k = 0; k < polled.size(); ++k) {
+      if (polled[k].revents == 0) continue;
+      Child& child = children[pids[k]];
+      double update[64];
+      const ssize_t n = ::read(child.progress_fd, update, sizeof update);
+      if (n >= static_cast<ssize_t>(sizeof(double))) child.sim_s = update[std::size_t(n) / sizeof(double) - 1];
+      const bool closed = n == 0 || (n < 0 && errno != EINTR && errno != EAGAIN);
+      if (closed && ended < 0) ended = pids[k];
+    }
+    double running_sim_s = 0;
+    for (const auto& [pid, child] : children) running_sim_s += child.sim_s;
+    progress.running(running_sim_s);
+    if (ended < 0) continue;
+    int status = 0;
+    while (::waitpid(ended, &status, 0) < 0 && errno == EINTR) {
+    }
+    const std::size_t i = children[ended].run;
+    ::close(children[ended].progress_fd);
+    children.erase(ended);
     const fs::path run_dir = dir / runs[i].id;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(run_dir / "result.json")) {
       try {

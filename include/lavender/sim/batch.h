@@ -33,7 +33,9 @@ std::vector<RunResult> run_batch(const std::vector<RunPlan>& runs, const std::fi
                                  const BatchOptions& options, const SegmenterFactory& make_segmenter);
 
 // One run in this process: load the world, build renderer and segmenter,
-// simulate, and write its files. Exceptions propagate.
-RunResult run_here(const RunPlan& run, const std::filesystem::path& run_dir, const SegmenterFactory& make_segmenter);
+// simulate (reporting to `progress`, see simulate()), and write its files.
+// Exceptions propagate.
+RunResult run_here(const RunPlan& run, const std::filesystem::path& run_dir, const SegmenterFactory& make_segmenter,
+                   const ProgressFn& progress = {});
 
 }  // namespace lavender::sim
