@@ -213,9 +213,18 @@ constexpr const char* kFormat = "lavender-segmentation-v1";
 
 }  // namespace
 
+// OpenBLAS's, when the system BLAS is OpenBLAS (tools/install_deps.sh sets
+// it); weak, so another BLAS leaves it null.
+extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+
 void set_threads(int n) {
   if (n < 1) throw std::invalid_argument("threads: must be >= 1, got " + std::to_string(n));
   at::set_num_threads(n);
+  // OpenBLAS would also start a thread per core inside every matrix product
+  // and spin them between calls (sched_yield): at one torch thread a second
+  // core busy for nothing, at two a collapse (Large 19 ms instead of 8).
+  // Torch's own threads split the work; BLAS runs on the caller's.
+  if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
 }
 
 int threads() { return at::get_num_threads(); }
