@@ -1,5 +1,5 @@
-// The shipped weights load and still segment: rendered frames from a world
-// the model was not trained on, scored by `lavender eval-seg`.
+// The shipped weights (Large and Small) load and still segment: rendered
+// frames from a world they were not trained on, scored by `lavender eval-seg`.
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -9,13 +9,16 @@
 namespace lavender {
 namespace {
 
-TEST(ShippedModel, SegmentsHeldOutFramesWell) {
+class ShippedModel : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedModel, SegmentsHeldOutFramesWell) {
   const std::string root = LAVENDER_SOURCE_DIR;
-  testing::ScratchDir dir("shipped_model");
+  testing::ScratchDir dir(std::string("shipped_model_") + GetParam());
   auto r = testing::run_lavender("dataset --worlds " + root + "/worlds/curved.yaml --frames 8 --seed 77 --lighting nominal --out " +
                                  (dir / "data").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  r = testing::run_lavender("eval-seg --model " + root + "/assets/models/lavender_small.pt --data " + (dir / "data").string());
+  r = testing::run_lavender("eval-seg --model " + root + "/assets/models/lavender_" + GetParam() + ".pt --data " +
+                            (dir / "data").string());
   ASSERT_EQ(r.status, 0) << r.err;
   // The report's "overall" line: IoU, precision, recall, frames.
   std::istringstream report(r.out);
@@ -25,10 +28,12 @@ TEST(ShippedModel, SegmentsHeldOutFramesWell) {
     std::string group;
     if (fields >> group && group == "overall") fields >> iou;
   }
-  // Held-out IoU of this model is 0.88 (assets/models/README.md); 8 frames
-  // vary more than 300, hence the margin.
-  EXPECT_GT(iou, 0.75) << r.out;
+  // Held-out IoU of both models is about 0.9 (assets/models/README.md); 8
+  // frames vary more than 300, hence the margin.
+  EXPECT_GT(iou, 0.8) << r.out;
 }
+
+INSTANTIATE_TEST_SUITE_P(LargeAndSmall, ShippedModel, ::testing::Values("large", "small"));
 
 }  // namespace
 }  // namespace lavender
