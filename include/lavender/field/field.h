@@ -57,7 +57,7 @@ struct Terrain {
   int nx = 0;              // samples along x
   int ny = 0;              // samples along y
   std::vector<float> height_m;      // nx * ny, index = iy * nx + ix
-  std::vector<Eigen::Vector3f> colour;  // soil colour per sample, linear RGB
+  std::vector<Eigen::Vector3f> colour;  // soil colour per sample, sRGB-encoded in [0, 1] (the renderer decodes it)
 
   // Bilinear height at a world point, clamped to the grid.
   double height_at(double x, double y) const;

@@ -16,7 +16,7 @@ namespace lavender::mesh {
 struct Mesh {
   std::vector<Eigen::Vector3f> positions;  // m, in the file's frame after unit scaling
   std::vector<Eigen::Vector3f> normals;    // unit, one per position
-  std::vector<Eigen::Vector3f> colours;    // linear RGB in [0, 1], one per position
+  std::vector<Eigen::Vector3f> colours;    // sRGB-encoded in [0, 1], as PLY and OBJ files hold them; one per position
   std::vector<std::uint32_t> indices;      // three per triangle
   std::string source;                      // the file it came from
 
