@@ -152,7 +152,6 @@ void vertex_attributes() {
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, colour)));
 }
 
-// GL's eye frame from the camera frame: x right = -y, y up = z, looking down -z = x.
 // A vertex array with its vertex and index buffers, filled once. Leaves the
 // vertex array bound, for attributes to be added.
 void upload_indexed(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices, GLuint& vao,
@@ -170,6 +169,16 @@ void upload_indexed(const std::vector<Vertex>& vertices, const std::vector<std::
                indices.data(), GL_STATIC_DRAW);
 }
 
+// For geometry already in the world (terrain, baked plants), drawn by the
+// instanced scene programs with the instance attributes off: constants that
+// make the placement the identity and the tint white.
+void identity_placement() {
+  glVertexAttrib4f(3, 0, 0, 0, 1);
+  glVertexAttrib4f(4, 1, 0, 0, 0);
+  glVertexAttrib4f(5, 1, 1, 1, 1);
+}
+
+// GL's eye frame from the camera frame: x right = -y, y up = z, looking down -z = x.
 Eigen::Matrix4d gl_from_camera() {
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   m(0, 1) = -1;
@@ -319,13 +328,15 @@ struct Renderer::Gl {
     std::size_t first = 0;  // instance index into the frame's instance buffer
     GLsizei count = 0;
   };
-  // Plants at the coarse and far levels are many and each covers a few
-  // pixels, and llvmpipe pays about 3 us per instance of an instanced draw
-  // whatever its size: 300 far plants cost 1.6 ms a frame as instances.
-  // Their meshes are baked into world space at start-up instead, one batch
-  // per level, label and culling, each instance a range of the batch's
-  // indices in instance order; a frame draws the visible ranges with one
-  // multi-draw per batch, neighbours in a row merged into one range.
+  // Plants at the coarse, far and distant levels are many and each covers
+  // a few pixels. Their meshes are baked into world space at start-up, one
+  // batch per level, label and culling (batches in level order), each
+  // instance a range of its batch's indices in instance order; a frame draws
+  // the visible ranges with one multi-draw per batch, neighbours in a row
+  // merged into one range: 47 ranges instead of 296 instances for the far
+  // plants of the benchmark's view. On llvmpipe this costs the same as
+  // instancing (the cost is per triangle); it separates the near draws from
+  // the far ones for render()'s flush, and GPU drivers prefer few draws.
   struct Batch {
     int level = kFirstBakedLevel;
     GLuint label = 0;
@@ -351,7 +362,7 @@ struct Renderer::Gl {
   std::vector<MeshGpu> meshes;
   std::vector<ModelGpu> models;
   std::vector<InstanceStatic> instances;
-  // Baked coarse and far levels.
+  // Baked coarse, far and distant levels.
   GLuint baked_vao = 0, baked_vbo = 0, baked_ibo = 0;
   std::vector<Batch> batches;
   std::vector<std::array<BakedRange, kBakedLevels>> baked;  // per instance, per baked level
@@ -388,7 +399,7 @@ struct Renderer::Gl {
   std::vector<float> depth;
   std::vector<std::int64_t> mesh_triangles;
   std::vector<GLuint> mesh_label;  // the label of the model a mesh belongs to
-  std::vector<std::vector<Vertex>> mesh_vertices;  // as uploaded, for baking
+  std::vector<std::vector<Vertex>> mesh_vertices;  // as uploaded, until baked
   std::vector<std::vector<std::uint32_t>> mesh_indices;
 
   ~Gl() {
@@ -575,11 +586,12 @@ void Renderer::Gl::bake_levels() {
   std::vector<Vertex> vertices;
   std::vector<std::vector<std::uint32_t>> batch_indices;
   baked.assign(instances.size(), {});
-  for (std::size_t i = 0; i < instances.size(); ++i) {
-    const InstanceStatic& s = instances[i];
-    const InstanceData& d = s.data;
-    const float scale = d.position_scale[3], c = d.cos_sin[0], sn = d.cos_sin[1];
-    for (int level = kFirstBakedLevel; level < kLevels; ++level) {
+  // Level by level, so that the batches come in level order, as draws want.
+  for (int level = kFirstBakedLevel; level < kLevels; ++level) {
+    for (std::size_t i = 0; i < instances.size(); ++i) {
+      const InstanceStatic& s = instances[i];
+      const InstanceData& d = s.data;
+      const float scale = d.position_scale[3], c = d.cos_sin[0], sn = d.cos_sin[1];
       const auto m = std::size_t(models[std::size_t(s.model)].mesh[std::size_t(level)]);
       const Batch key{level, mesh_label[m], meshes[m].cull};
       std::size_t b = 0;
@@ -619,6 +631,8 @@ void Renderer::Gl::bake_levels() {
   for (auto& levels : baked) {
     for (BakedRange& r : levels) r.offset += batch_start[std::size_t(r.batch)];
   }
+  mesh_vertices = {};
+  mesh_indices = {};
   if (vertices.empty()) return;
   upload_indexed(vertices, indices, baked_vao, baked_vbo, baked_ibo);
   glBindVertexArray(0);
@@ -846,9 +860,6 @@ Renderer::Gl::DrawList Renderer::Gl::collect(const std::array<Plane, 6>& planes,
   std::vector<Draw> sorted;
   for (std::size_t i : order) sorted.push_back(out[i]);
   out = std::move(sorted);
-  std::stable_sort(list.baked.begin(), list.baked.end(), [&](const BatchDraw& a, const BatchDraw& b) {
-    return batches[std::size_t(a.batch)].level < batches[std::size_t(b.batch)].level;
-  });
   return list;
 }
 
@@ -891,11 +902,7 @@ std::int64_t Renderer::Gl::draw_list(const DrawList& list, GLint label_uniform, 
     ++draw_calls;
   }
   if (pipelined) glFlush();
-  // Baked vertices are in the world already: the instance attributes are
-  // off, and these constants make the placement the identity.
-  glVertexAttrib4f(3, 0, 0, 0, 1);
-  glVertexAttrib4f(4, 1, 0, 0, 0);
-  glVertexAttrib4f(5, 1, 1, 1, 1);
+  identity_placement();
   for (const BatchDraw& d : list.baked) {
     if (d.counts.empty()) continue;
     const Batch& b = batches[std::size_t(d.batch)];
@@ -1116,10 +1123,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
   if (!g.chunk_counts.empty()) {
     glUniform1ui(label_uniform, static_cast<GLuint>(Label::kSoil));
     glBindVertexArray(g.terrain_vao);
-    // Instance attributes off: these constants make the placement the identity.
-    glVertexAttrib4f(3, 0, 0, 0, 1);
-    glVertexAttrib4f(4, 1, 0, 0, 0);
-    glVertexAttrib4f(5, 1, 1, 1, 1);
+    identity_placement();
     glMultiDrawElements(GL_TRIANGLES, g.chunk_counts.data(), GL_UNSIGNED_INT, g.chunk_offsets.data(),
                         static_cast<GLsizei>(g.chunk_counts.size()));
     ++stats_.draw_calls;
