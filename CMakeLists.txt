@@ -12,6 +12,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 option(LAVENDER_BUILD_TESTS "Build the tests" ON)
 option(LAVENDER_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+include(GNUInstallDirs)
+# The data an installed program reads: <prefix>/share/lavender/{assets,worlds,scenarios}.
+set(LAVENDER_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/lavender")
+
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -36,6 +40,7 @@ foreach(module IN LISTS LAVENDER_MODULES)
   endif()
 endforeach()
 add_subdirectory(src/app)
+install(DIRECTORY assets worlds scenarios DESTINATION ${LAVENDER_INSTALL_DATADIR})
 add_subdirectory(tools)
 
 if(LAVENDER_BUILD_TESTS)

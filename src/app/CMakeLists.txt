@@ -10,3 +10,4 @@ target_link_libraries(lavender PRIVATE lavender_render)
 # lavender run and regress: the closed loop, its results and their regression.
 target_sources(lavender PRIVATE cmd_regress.cc cmd_run.cc)
 target_link_libraries(lavender PRIVATE lavender_sim)
+install(TARGETS lavender RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

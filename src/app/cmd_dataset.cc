@@ -13,7 +13,9 @@
 #include "commands.h"
 #include "lavender/common/error.h"
 #include "lavender/common/rng.h"
+#include "lavender/config/search_path.h"
 #include "lavender/field/generator.h"
+#include "lavender/field/models.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/nn/dataset.h"
@@ -114,7 +116,8 @@ int cmd_dataset(const Argv& argv) {
           .option("--lighting", "LIST", "lighting kinds to draw from, comma-separated (default nominal,low_sun,overcast)")
           .parse(argv);
   if (!args) return kExitOk;
-  const auto& worlds = args->values("--worlds");
+  std::vector<std::string> worlds;
+  for (const auto& w : args->values("--worlds")) worlds.push_back(config::find_cli_path(w, "--worlds", "world file").string());
   const auto out = args->value("--out");
   if (worlds.empty()) throw InputError("lavender dataset: --worlds FILE is required");
   if (!out) throw InputError("lavender dataset: --out DIR is required");
@@ -157,8 +160,7 @@ int cmd_dataset(const Argv& argv) {
       std::vector<std::string> fallback(draw.overrides.begin() + 1, draw.overrides.end());
       spec = field::load_world(world, fallback);
     }
-    const std::filesystem::path beside = std::filesystem::path(world).parent_path() / ".." / "assets";
-    const field::Field f = field::generate_field(spec, field_seed, std::filesystem::exists(beside) ? beside : "assets");
+    const field::Field f = field::generate_field(spec, field_seed, field::assets_folder_for(world));
     render::Renderer renderer(f, render::load_model_meshes(f));
     for (int i = first; i < std::min(frames, first + per_field); ++i) {
       Rng rng = root.stream("frame " + std::to_string(i));

@@ -6,9 +6,11 @@
 #include "args.h"
 #include "commands.h"
 #include "lavender/common/error.h"
+#include "lavender/config/search_path.h"
 #include "lavender/config/visit.h"
 #include "lavender/field/field_io.h"
 #include "lavender/field/generator.h"
+#include "lavender/field/models.h"
 #include "lavender/field/summary.h"
 #include "lavender/field/top_view.h"
 #include "lavender/io/files.h"
@@ -30,11 +32,6 @@ std::uint64_t parse_seed(const std::string& text) {
 }
 
 // The assets beside the world's folder (worlds/../assets), else ./assets.
-std::filesystem::path default_assets(const std::filesystem::path& world) {
-  const auto beside = world.parent_path() / ".." / "assets";
-  if (std::filesystem::exists(beside / field::kManifestPath)) return beside.lexically_normal();
-  return "assets";
-}
 
 }  // namespace
 
@@ -43,15 +40,15 @@ int cmd_field(const Argv& argv) {
   parser.positional("WORLD", "world spec, e.g. worlds/tuscania_a.yaml")
       .option("--out", "DIR", "folder for field.json and field.png (required)")
       .option("--seed", "N", "generator seed (default 1)")
-      .option("--assets", "DIR", "assets folder with plants/models.yaml (default: WORLD/../../assets, else ./assets)")
+      .option("--assets", "DIR", "assets folder with plants/models.yaml (default: beside WORLD or its folder, else on the search path)")
       .repeated("--set", "KEY=VALUE", "override a key of the world spec, e.g. rows.count=3");
   const auto args = parser.parse(argv);
   if (!args) return kExitOk;
-  const std::filesystem::path world = args->positional()[0];
+  const std::filesystem::path world = config::find_cli_path(args->positional()[0], "WORLD", "world file");
   const auto out = args->value("--out");
   if (!out) throw InputError("lavender field: --out DIR is required");
   const std::uint64_t seed = parse_seed(args->value_or("--seed", "1"));
-  const std::filesystem::path assets = args->value("--assets") ? std::filesystem::path(*args->value("--assets")) : default_assets(world);
+  const std::filesystem::path assets = args->value("--assets") ? std::filesystem::path(*args->value("--assets")) : field::assets_folder_for(world);
 
   // Everything is validated before anything is written.
   const field::WorldSpec spec = field::load_world(world, args->values("--set"));

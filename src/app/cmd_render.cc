@@ -11,8 +11,10 @@
 #include "args.h"
 #include "commands.h"
 #include "lavender/common/error.h"
+#include "lavender/config/search_path.h"
 #include "lavender/config/visit.h"
 #include "lavender/field/generator.h"
+#include "lavender/field/models.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/render/labels.h"
@@ -106,13 +108,9 @@ int cmd_render(const Argv& argv) {
   const double time_s = args->double_value_or("--time", 0.0);
   const int repeat = args->int_value_or("--repeat", 1);
   if (repeat < 1) throw InputError("--repeat: must be an integer >= 1, got " + std::to_string(repeat));
-  const std::filesystem::path world = args->positional()[0];
-  std::filesystem::path assets = "assets";
-  if (const auto a = args->value("--assets")) {
-    assets = *a;
-  } else if (std::filesystem::exists(world.parent_path() / ".." / "assets")) {
-    assets = (world.parent_path() / ".." / "assets").lexically_normal();
-  }
+  const std::filesystem::path world = config::find_cli_path(args->positional()[0], "WORLD", "world file");
+  const std::filesystem::path assets =
+      args->value("--assets") ? std::filesystem::path(*args->value("--assets")) : field::assets_folder_for(world);
 
   // Split the overrides between the camera's document and the world spec.
   std::vector<std::string> camera_sets, world_sets;

@@ -9,6 +9,7 @@
 #include "args.h"
 #include "commands.h"
 #include "lavender/common/error.h"
+#include "lavender/config/search_path.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/sim/batch.h"
@@ -44,6 +45,14 @@ void write_reports(const fs::path& dir, const std::string& title, const sim::Pla
   }
 }
 
+// A scenario file as given, or a bare name (`smoke`) as scenarios/smoke.yaml
+// on the search path.
+fs::path find_scenario(const std::string& arg) {
+  const bool bare_name = arg.find('/') == std::string::npos && fs::path(arg).extension().empty();
+  if (bare_name && !fs::exists(arg)) return config::find_cli_path("scenarios/" + arg + ".yaml", "SCENARIO", "scenario");
+  return config::find_cli_path(arg, "SCENARIO", "scenario file");
+}
+
 }  // namespace
 
 int cmd_run(const Argv& argv) {
@@ -52,16 +61,15 @@ int cmd_run(const Argv& argv) {
                 "Runs every run of a scenario in closed loop (render, segment, control, physics) and writes\n"
                 "per-run trajectories and events, summary.json, the paper's Table 1 (table.md, table.csv)\n"
                 "and trajectory plots under results/<scenario>/.")
-          .positional("SCENARIO", "scenario file (default: scenarios/paper_sim.yaml)", false)
-          .option("--out", "DIR", "where results go (default: results/<scenario name>)")
+          .positional("SCENARIO", "scenario file, or a shipped scenario's name such as smoke (default: paper_sim)", false)
+          .option("--out", "DIR", "where results go (default: results/<scenario name> in the working folder)")
           .option("-j", "N", "runs at once, each in its own process (default 1)")
           .repeated("--set", "KEY=VALUE", "override a scenario key, e.g. controller.v_max=0.4")
           .flag("--resume", "skip runs already finished with the same configuration")
           .parse(argv);
   if (!args) return kExitOk;
 
-  const fs::path scenario = args->positional().empty() ? sim::resolve("scenarios/paper_sim.yaml")
-                                                        : fs::path(args->positional()[0]);
+  const fs::path scenario = find_scenario(args->positional().empty() ? "paper_sim" : args->positional()[0]);
   const int jobs = args->int_value_or("-j", 1);
   if (jobs < 1) throw InputError("-j: must be >= 1, got " + std::to_string(jobs));
   // Everything is read and checked here, before any run starts.
@@ -76,7 +84,7 @@ int cmd_run(const Argv& argv) {
     }
   }
   const fs::path out = args->value("--out") ? fs::path(*args->value("--out"))
-                                            : sim::repository_root() / "results" / plan.name;
+                                            : fs::path("results") / plan.name;
   fs::create_directories(out);
   std::cerr << "lavender run: " << plan.name << ": " << plan.run_count() << " run(s)"
             << (plan.variants.size() > 1 ? " in " + std::to_string(plan.variants.size()) + " variants" : "")

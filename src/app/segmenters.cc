@@ -3,17 +3,15 @@
 #include "lavender/common/error.h"
 #include "lavender/nn/nn_segmenter.h"
 #include "lavender/perception/label_segmenters.h"
-#include "lavender/sim/world.h"
+#include "lavender/config/search_path.h"
 
 namespace lavender::app {
 
-// The weights `perception.model` names when it is empty: the shipped Small
-// model (see assets/models/README.md).
-constexpr const char* kDefaultModel = "assets/models/lavender_small.pt";
-
 std::unique_ptr<perception::Segmenter> make_segmenter(const perception::PerceptionParams& params) {
   if (params.segmenter == "nn") {
-    return std::make_unique<nn::NnSegmenter>(sim::resolve(params.model.empty() ? kDefaultModel : params.model));
+    // Planning has found a run's model already; replay's is found here.
+    const std::string model = params.model.empty() ? perception::kShippedModel : params.model;
+    return std::make_unique<nn::NnSegmenter>(config::find_cli_path(model, "perception.model", "model file"));
   }
   return perception::make_basic_segmenter(params);
 }

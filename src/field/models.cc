@@ -2,6 +2,7 @@
 
 #include "lavender/common/error.h"
 #include "lavender/config/document.h"
+#include "lavender/config/search_path.h"
 
 namespace lavender::field {
 
@@ -45,6 +46,15 @@ ModelCatalog load_models(const std::filesystem::path& assets_dir) {
     catalog.groups.push_back(e.group);
   }
   return catalog;
+}
+
+std::filesystem::path assets_folder_for(const std::filesystem::path& world_file) {
+  const std::filesystem::path manifest = std::filesystem::path("assets") / kManifestPath;
+  const std::filesystem::path here = config::folder_of(world_file);
+  if (std::filesystem::is_regular_file(here / manifest)) return (here / "assets").lexically_normal();
+  // The shipped layout: worlds/ and assets/ side by side.
+  const std::filesystem::path found = config::find_path(manifest.string(), here / "..", world_file.string(), "assets folder");
+  return found.parent_path().parent_path();
 }
 
 }  // namespace lavender::field

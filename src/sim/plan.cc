@@ -6,6 +6,7 @@
 #include <map>
 
 #include "lavender/common/error.h"
+#include "lavender/config/search_path.h"
 #include "lavender/field/spec.h"
 
 namespace lavender::sim {
@@ -82,28 +83,40 @@ std::string run_id(int index, std::uint64_t seed) {
   return buf;
 }
 
+// The folder a key's relative path is looked up from: the working folder for
+// a value given with --set, else the scenario file's own folder.
+std::filesystem::path base_folder(const config::Document& doc, const std::string& key,
+                                  const std::filesystem::path& scenario_dir) {
+  return doc.origin_of(key) == "--set" ? std::filesystem::path(".") : scenario_dir;
+}
+
+// Finds the files a run reads (config/search_path.h) and puts the paths found
+// into its parameters; config_used keeps them as written.
+void find_run_files(ScenarioParams& p, const config::Document& doc, const std::filesystem::path& scenario_dir) {
+  auto find = [&](std::string& value, const std::string& key, const std::string& what) {
+    value = config::find_path(value, base_folder(doc, key, scenario_dir), doc.origin_of(key) + ": " + key, what).string();
+  };
+  find(p.world.file, "world.file", "world file");
+  find(p.robot.urdf, "robot.urdf", "URDF file");
+  if (p.perception.segmenter == "nn") {
+    if (p.perception.model.empty()) p.perception.model = perception::kShippedModel;
+    find(p.perception.model, "perception.model", "model file");
+  }
+}
+
 // Checks what only the world can tell: that it loads and has the corridor.
 void check_world(const ScenarioParams& p, const RunPlan& run, const std::string& file,
                  std::map<std::string, int>& corridor_counts) {
-  const std::string key = p.world.file + "|" + [&] {
-    std::string s;
-    for (const auto& o : p.world.set) s += o + ";";
-    return s;
-  }();
+  std::string key = p.world.file + "|";
+  for (const auto& o : p.world.set) key += o + ";";
   auto it = corridor_counts.find(key);
   if (it == corridor_counts.end()) {
-    if (!std::filesystem::exists(resolve(p.world.file))) {
-      throw InputError(file + ": world.file: no such world file, got " + p.world.file);
-    }
-    const field::WorldSpec spec = field::load_world(resolve(p.world.file), p.world.set);
+    const field::WorldSpec spec = field::load_world(p.world.file, p.world.set);
     it = corridor_counts.emplace(key, spec.rows.count - 1).first;
   }
   if (run.corridor < 0 || run.corridor >= it->second) {
     throw InputError(file + ": corridors: " + run.id + " drives corridor " + std::to_string(run.corridor) + " but " +
                      p.world.file + " has " + std::to_string(it->second) + " (0 to " + std::to_string(it->second - 1) + ")");
-  }
-  if (!std::filesystem::exists(resolve(p.robot.urdf))) {
-    throw InputError(file + ": robot.urdf: no such file, got " + p.robot.urdf);
   }
 }
 
@@ -167,6 +180,7 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
                                      : run.params.corridors[i % run.params.corridors.size()];
       run.config_used = config::to_json(run.params);
       run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
+      find_run_files(run.params, doc, config::folder_of(scenario_file));
       check_world(run.params, run, file, corridor_counts);
       variant.runs.push_back(std::move(run));
     }

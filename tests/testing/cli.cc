@@ -27,10 +27,12 @@ std::string read_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-CommandResult run_lavender(const std::string& args) {
+namespace {
+
+CommandResult run_shell(const std::string& prefix, const std::string& args) {
   const auto err_file = std::filesystem::temp_directory_path() /
                         ("lavender_test_stderr_" + std::to_string(::getpid()));
-  const std::string command = std::string(LAVENDER_BINARY) + " " + args + " 2> " + err_file.string();
+  const std::string command = prefix + std::string(LAVENDER_BINARY) + " " + args + " 2> " + err_file.string();
   CommandResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -45,6 +47,14 @@ CommandResult run_lavender(const std::string& args) {
   result.err = text.str();
   std::filesystem::remove(err_file);
   return result;
+}
+
+}  // namespace
+
+CommandResult run_lavender(const std::string& args) { return run_shell("", args); }
+
+CommandResult run_lavender_in(const std::filesystem::path& dir, const std::string& args) {
+  return run_shell("cd '" + dir.string() + "' && ", args);
 }
 
 }  // namespace lavender::testing

@@ -18,6 +18,8 @@ std::string read_text(const std::filesystem::path& file);
 
 // Runs `lavender ARGS` (ARGS is passed to the shell as written).
 CommandResult run_lavender(const std::string& args);
+// The same, with `dir` as the working folder.
+CommandResult run_lavender_in(const std::filesystem::path& dir, const std::string& args);
 
 // A fresh empty folder under the system's temporary folder, removed when
 // the object goes out of scope.

@@ -64,4 +64,11 @@ ModelCatalog load_models(const std::filesystem::path& assets_dir);
 
 inline constexpr const char* kManifestPath = "plants/models.yaml";
 
+// The assets folder a world file's fields use when none is given: an
+// `assets/` holding plants/models.yaml beside the world file, or beside its
+// folder (worlds/ and assets/ side by side, as shipped), else the first in
+// the data folders (config/search_path.h). Throws InputError listing the
+// places searched.
+std::filesystem::path assets_folder_for(const std::filesystem::path& world_file);
+
 }  // namespace lavender::field

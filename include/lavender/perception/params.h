@@ -34,13 +34,17 @@ struct ColourParams {
   void validate(const config::Checker& c) const;
 };
 
+// The weights an empty `perception.model` means: the shipped Small model,
+// found on the search path (config/search_path.h).
+inline constexpr const char* kShippedModel = "assets/models/lavender_small.pt";
+
 struct PerceptionParams {
   // mask: recorded masks (replay only); oracle: the renderer's exact labels;
   // colour: the HSV baseline; nn: the MobileNetV3 + LR-ASPP network.
   std::string segmenter = "nn";  // as in the paper
   int width = 224;   // the network's and the controller's input size
   int height = 224;
-  std::string model;  // nn weights file; empty = the shipped assets/models/lavender_small.pt
+  std::string model;  // nn weights file; empty = kShippedModel
   ColourParams colour;
 
   template <class V>

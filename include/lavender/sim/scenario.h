@@ -42,7 +42,7 @@ struct Distribution {
 };
 
 struct WorldRef {
-  std::string file = "worlds/paper_sim.yaml";  // relative to the repository
+  std::string file = "worlds/paper_sim.yaml";  // found from the scenario's folder, then the search path
   std::uint64_t seed = 1;                      // the field's seed (same world for every run)
   bool seed_per_run = false;                   // true: each run's field is generated from its run seed
   std::vector<std::string> set;                // overrides of the world spec, "rows.pitch_m=1.4"

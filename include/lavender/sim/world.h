@@ -19,15 +19,10 @@ struct World {
   physics::RobotModel robot;
 };
 
-// Paths in scenarios (world files, the URDF, assets) are relative to the
-// repository's root: the folder holding worlds/, assets/ and scenarios/.
-// Found from LAVENDER_ROOT, else upwards from the current folder, else
-// upwards from the program's own location.
-std::filesystem::path repository_root();
-std::filesystem::path resolve(const std::string& path);
-
 // The field a run drives: the world file with its overrides, generated with
-// the world seed (or the run seed when seed_per_run). Throws InputError.
+// the world seed (or the run seed when seed_per_run), with the assets beside
+// the world file or on the search path. `world.file` and `robot.urdf` are
+// paths as found by planning (plan.h). Throws InputError.
 field::Field make_field(const WorldRef& world, std::uint64_t run_seed);
 
 // Loads a whole world. `with_meshes` false skips the meshes (validation only).

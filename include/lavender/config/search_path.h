@@ -1,0 +1,48 @@
+// Where the files that configuration names are found.
+//
+// A relative path named inside a file (a scenario's `world.file`, a world's
+// assets) is looked up against that file's own folder first; one given on
+// the command line, against the working folder. Then come the data folders,
+// in order:
+//
+//   1. each entry of LAVENDER_PATH (colon-separated, like GAZEBO_MODEL_PATH);
+//   2. the source tree, when this program runs from its own build folder;
+//   3. the installed share folder: <prefix>/share/lavender beside <prefix>/bin.
+//
+// So `worlds/curved.yaml` names a shipped world from any working folder, and
+// a user's own file beside their scenario wins over it. A file that is found
+// nowhere is an InputError that lists every place searched.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lavender::config {
+
+// The data folders, in search order; only folders that exist.
+std::vector<std::filesystem::path> data_folders();
+
+struct Lookup {
+  std::optional<std::filesystem::path> found;   // the first candidate that exists
+  std::vector<std::filesystem::path> searched;  // every candidate, in order
+};
+
+// The candidates for `path`: itself when absolute, else `base_dir` / path,
+// then each data folder / path.
+Lookup look_up(const std::string& path, const std::filesystem::path& base_dir);
+
+// The first existing candidate. Throws InputError
+// "<context>: no such <what>, got <path> (searched: a, b, ...)".
+std::filesystem::path find_path(const std::string& path, const std::filesystem::path& base_dir,
+                                const std::string& context, const std::string& what);
+
+// A file named on the command line: as written when it exists there, else the
+// data folders (so `lavender field worlds/smoke.yaml` works from anywhere).
+std::filesystem::path find_cli_path(const std::string& path, const std::string& context, const std::string& what);
+
+// The folder a file lives in, for looking up what it names ("." for a bare name).
+std::filesystem::path folder_of(const std::filesystem::path& file);
+
+}  // namespace lavender::config

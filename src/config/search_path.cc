@@ -1,0 +1,106 @@
+#include "lavender/config/search_path.h"
+
+#include <cstdlib>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "lavender/common/error.h"
+
+namespace lavender::config {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path this_program() {
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n <= 0) return {};
+  exe[n] = '\0';
+  return fs::path(exe);
+}
+
+bool is_inside(const fs::path& file, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path f = fs::weakly_canonical(file, ec);
+  if (ec) return false;
+  const fs::path d = fs::weakly_canonical(folder, ec);
+  if (ec) return false;
+  const auto [end, _] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
+  return end == d.end();
+}
+
+bool is_folder(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+}  // namespace
+
+std::vector<fs::path> data_folders() {
+  std::vector<fs::path> folders;
+  if (const char* env = std::getenv("LAVENDER_PATH"); env != nullptr) {
+    std::stringstream in(env);
+    for (std::string entry; std::getline(in, entry, ':');) {
+      if (!entry.empty() && is_folder(entry)) folders.emplace_back(entry);
+    }
+  }
+  const fs::path exe = this_program();
+  // A program in the build folder reads the tree it was built from; an
+  // installed one never does, so that a stale checkout cannot shadow it.
+  if (!exe.empty() && is_inside(exe, LAVENDER_BUILD_DIR) && is_folder(LAVENDER_SOURCE_DIR)) {
+    folders.emplace_back(LAVENDER_SOURCE_DIR);
+  }
+  if (!exe.empty()) {
+    const fs::path share = exe.parent_path().parent_path() / LAVENDER_INSTALL_DATADIR;
+    if (is_folder(share)) folders.push_back(share.lexically_normal());
+  }
+  return folders;
+}
+
+Lookup look_up(const std::string& path, const fs::path& base_dir) {
+  Lookup result;
+  const fs::path p(path);
+  std::error_code ec;
+  auto consider = [&](const fs::path& candidate) {
+    result.searched.push_back(candidate);
+    if (!result.found && fs::exists(candidate, ec)) result.found = candidate;
+  };
+  if (p.is_absolute()) {
+    consider(p);
+    return result;
+  }
+  consider((base_dir / p).lexically_normal());
+  for (const fs::path& folder : data_folders()) consider((folder / p).lexically_normal());
+  return result;
+}
+
+namespace {
+
+std::string searched_list(const Lookup& lookup) {
+  std::string list;
+  for (const auto& s : lookup.searched) list += (list.empty() ? "" : ", ") + s.string();
+  return list;
+}
+
+}  // namespace
+
+fs::path find_path(const std::string& path, const fs::path& base_dir, const std::string& context,
+                   const std::string& what) {
+  if (path.empty()) throw InputError(context + ": must name a " + what + ", got an empty path");
+  const Lookup lookup = look_up(path, base_dir);
+  if (lookup.found) return *lookup.found;
+  throw InputError(context + ": no such " + what + ", got " + path + " (searched: " + searched_list(lookup) + ")");
+}
+
+fs::path find_cli_path(const std::string& path, const std::string& context, const std::string& what) {
+  return find_path(path, ".", context, what);
+}
+
+fs::path folder_of(const fs::path& file) {
+  const fs::path parent = file.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+}  // namespace lavender::config
