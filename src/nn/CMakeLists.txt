@@ -3,5 +3,5 @@
 find_package(Torch REQUIRED)
 lavender_module(nn
   SOURCES model.cc train.cc dataset.cc augment.cc eval.cc nn_segmenter.cc
-  DEPS lavender_config lavender_io lavender_common opencv_core opencv_imgproc
+  DEPS lavender_perception lavender_config lavender_io lavender_common opencv_core opencv_imgproc
   PRIVATE_DEPS ${TORCH_LIBRARIES})

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "lavender/common/error.h"
-#include "lavender/render/labels.h"
+#include "lavender/perception/labels.h"
 #include "lavender/render/noise.h"
 #include "shaders.h"
 
@@ -532,8 +532,8 @@ void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& m
   std::vector<double> radii(field.models.size(), 0.0);
   for (std::size_t m = 0; m < field.models.size(); ++m) {
     ModelGpu model;
-    model.label = static_cast<GLuint>(field.models[m].kind == field::InstanceKind::kWeed ? Label::kWeed
-                                                                                           : Label::kLavender);
+    model.label = static_cast<GLuint>(field.models[m].kind == field::InstanceKind::kWeed ? perception::Label::kWeed
+                                                                                           : perception::Label::kLavender);
     if (!model_meshes[m][0]) throw InputError("renderer: model " + field.models[m].name + " has no fine mesh");
     // The bounding sphere covers every level: centre of the fine mesh's box.
     Eigen::AlignedBox3d box;
@@ -1045,7 +1045,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
   const GLenum label_buffers[] = {GL_NONE, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, colour ? all_buffers : label_buffers);
   const GLfloat black[] = {0, 0, 0, 1};
-  const GLuint sky_label[] = {static_cast<GLuint>(Label::kSky), 0, 0, 0};
+  const GLuint sky_label[] = {static_cast<GLuint>(perception::Label::kSky), 0, 0, 0};
   const GLfloat far_depth = 1.0f;
   if (colour) glClearBufferfv(GL_COLOR, 0, black);
   glClearBufferuiv(GL_COLOR, 1, sky_label);
@@ -1121,7 +1121,7 @@ RgbdFrame Renderer::render(const Eigen::Isometry3d& world_from_camera, const Cam
   }
   stats_.triangles += stats_.terrain_triangles;
   if (!g.chunk_counts.empty()) {
-    glUniform1ui(label_uniform, static_cast<GLuint>(Label::kSoil));
+    glUniform1ui(label_uniform, static_cast<GLuint>(perception::Label::kSoil));
     glBindVertexArray(g.terrain_vao);
     identity_placement();
     glMultiDrawElements(GL_TRIANGLES, g.chunk_counts.data(), GL_UNSIGNED_INT, g.chunk_offsets.data(),

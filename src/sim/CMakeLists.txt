@@ -1,14 +1,15 @@
+# Two libraries, so that results code (tables, plots, regression) links
+# neither GL nor Bullet:
+# - sim_results: what a run produced and everything made from it;
+# - sim: scenarios, plans, the closed loop and batches of runs.
+lavender_module(sim_results
+  FOLDER sim
+  HEADERS result.h metrics.h report.h plots.h regress.h sweep_report.h
+  SOURCES result.cc metrics.cc report.cc plots.cc regress.cc sweep_report.cc
+  DEPS lavender_field lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
+  PRIVATE_DEPS lavender_io opencv_imgproc)
 lavender_module(sim
-  SOURCES
-    result.cc
-    report.cc
-    plots.cc
-    regress.cc
-    sweep_report.cc
-    metrics.cc
-    scenario.cc
-    world.cc
-    run.cc
-    plan.cc
-    batch.cc
-  DEPS lavender_field lavender_render lavender_physics lavender_control lavender_perception lavender_io lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc)
+  SOURCES scenario.cc world.cc run.cc plan.cc batch.cc
+  DEPS lavender_sim_results lavender_field lavender_render lavender_physics lavender_control lavender_perception
+       lavender_config lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
+  PRIVATE_DEPS lavender_io opencv_imgproc)
