@@ -1,4 +1,5 @@
-// Each step of DESIGN.md §4 against hand-computed values at its edges.
+// Each step of the controller (docs/controller.md#steps) against
+// hand-computed values at its edges.
 #include "lavender/control/histogram.h"
 
 #include <gtest/gtest.h>

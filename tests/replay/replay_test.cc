@@ -1,6 +1,7 @@
 // `lavender replay` end to end: random recordings with all seven controller
 // keys varied, checked frame by frame against a second, deliberately plain
-// implementation of DESIGN.md §4 written from the text, not from src/control.
+// implementation of the steps in docs/controller.md, written from the
+// description, not from src/control.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -48,7 +49,7 @@ struct Expected {
   double d = 0, v = 0, omega = 0;
 };
 
-// DESIGN.md §4, step by step, on plain vectors.
+// docs/controller.md#steps, step by step, on plain vectors.
 class ReferenceController {
  public:
   explicit ReferenceController(const Keys& k) : k_(k) {}

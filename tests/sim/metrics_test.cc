@@ -1,4 +1,4 @@
-// DESIGN.md §5's metrics against hand-computed values.
+// The metrics of docs/metrics.md against hand-computed values.
 #include "lavender/sim/metrics.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // The steps of the paper's histogram controller as pure functions on images
-// (DESIGN.md §4). Masks are CV_8U (nonzero = crop), depth is CV_32F in
-// metres (0 = no reading); both h x w.
+// (docs/controller.md#steps). Masks are CV_8U (nonzero = crop), depth is
+// CV_32F in metres (0 = no reading); both h x w.
 #pragma once
 
 #include <optional>

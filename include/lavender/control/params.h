@@ -1,5 +1,5 @@
-// The histogram controller's parameters (DESIGN.md §4). Keys are the config
-// keys under `controller.`.
+// The histogram controller's parameters (docs/controller.md#parameters).
+// Keys are the config keys under `controller.`.
 #pragma once
 
 #include "lavender/config/visit.h"
@@ -15,7 +15,7 @@ struct ControllerParams {
   int window = 3;
   // Crop pixels farther than this are dropped. 1.5 m keeps the rows' near
   // part: with the D435's 69° field of view at 224 px, a canopy edge 0.3 m
-  // off the centre at 1.5 m falls 33 px from the image centre, so the gap
+  // off the centre at 1.5 m falls 32 px from the image centre, so the gap
   // stays clearly inside the frame, while plants past a curve or the row's
   // end no longer close it. A sweep over it is in the results.
   double depth_threshold_m = 1.5;

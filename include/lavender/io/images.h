@@ -1,4 +1,4 @@
-// Image files in the project's on-disk conventions (DESIGN.md §3):
+// Image files in the project's on-disk conventions (docs/conventions.md#images):
 // RGB as 8-bit PNG, depth as 16-bit PNG in millimetres with 0 = no reading,
 // masks and labels as 8-bit PNG (nonzero = crop for masks).
 // In memory: RGB is CV_8UC3 in RGB order (not OpenCV's BGR), depth CV_32F in

@@ -1,5 +1,5 @@
 // One rendered RGB-D frame with exact labels, in the project's in-memory
-// image conventions (DESIGN.md §3, io/images.h): row 0 at the top.
+// image conventions (docs/conventions.md#images, io/images.h): row 0 at the top.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The metrics of DESIGN.md §5, as pure functions of a trajectory and the
+// The metrics of docs/metrics.md, as pure functions of a trajectory and the
 // ground-truth centerline.
 #pragma once
 

@@ -1,4 +1,5 @@
-// Turning RunResults into the files people and CI read (DESIGN.md §5):
+// Turning RunResults into the files people and CI read (formats in
+// docs/conventions.md#file-formats, figures in docs/metrics.md#table-1):
 // per run trajectory.csv, trajectory.tum, events.jsonl and result.json; per
 // batch summary.json, table.md and table.csv laid out like the paper's
 // Table 1. Every file is written atomically (io::write_file_atomic).

@@ -17,8 +17,9 @@
 
 namespace lavender::sim {
 
-// How a run ended (DESIGN.md §5 and STYLE.md 11: failures are types that
-// become result columns).
+// How a run ended (docs/metrics.md#how-a-run-ends). Each failure is a value
+// of its own, not a message, so that results can count and compare them:
+// outcome_name() is the `reason` column of the tables.
 enum class Outcome {
   kSuccess,          // the base passed the row's end, or end of row was reported near it
   kCollision,        // the robot touched a plant's woody core

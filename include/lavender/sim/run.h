@@ -1,6 +1,7 @@
 // One closed-loop run: integer ticks, physics every tick, the camera every
 // physics.rate_hz / loop.camera_rate_hz ticks, and between them, as plain
-// calls (STYLE.md 2):
+// calls in a fixed order rather than callbacks, so that the order of a tick
+// reads in one place (docs/architecture.md#one-run-tick-by-tick):
 //
 //   render RGB-D + labels -> segment -> control -> (latency) -> command
 //   -> physics step -> record -> monitors

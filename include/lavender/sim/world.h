@@ -1,6 +1,7 @@
 // Everything a run reads and never changes: the generated field, the plant
-// meshes and the robot model. Built once, shared read-only by every run
-// that drives it (STYLE.md 1: the loaded world apart from per-run state).
+// meshes and the robot model. Kept apart from per-run state so that it can
+// be built once and shared read-only by every run that drives it
+// (docs/architecture.md#what-is-per-world-what-is-per-run).
 #pragma once
 
 #include <filesystem>
