@@ -66,7 +66,7 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   if (!(options.scale > 0)) throw InputError(name + ": mesh scale must be > 0");
   Assimp::Importer importer;
   // Smooth normals with joined vertices: flat normals would split every
-  // vertex (FINDINGS.md: 3x the vertices). Lines and points are dropped.
+  // vertex (3x the vertices). Lines and points are dropped.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // Assimp turns a Z_UP Collada file into its own y-up convention; the
   // project is z-up (REP-103), so keep the file's axes as they are.

@@ -77,7 +77,7 @@ ConvBnImpl::ConvBnImpl(int in, int out, int kernel, int stride, int dilation, in
                                                         .bias(false)));
   // Momentum 0.1, not torchvision's 0.01: with 0.01 the running statistics
   // stay near their initial values for hundreds of steps and eval-mode
-  // output is garbage early in training (FINDINGS.md).
+  // output is garbage early in training.
   bn_ = register_module("bn", torch::nn::BatchNorm2d(torch::nn::BatchNorm2dOptions(out).eps(1e-3).momentum(0.1)));
   torch::nn::init::kaiming_normal_(conv_->weight, 0.0, torch::kFanOut);
 }
@@ -200,7 +200,7 @@ namespace {
 
 // glibc hands buffers above M_MMAP_THRESHOLD straight to mmap and back to the
 // system on free; on these virtual machines the page faults of re-mapping
-// every activation cost more than the arithmetic (2.7x, FINDINGS.md).
+// every activation cost more than the arithmetic (inference 2.7x slower).
 void tune_allocator() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -256,7 +256,7 @@ torch::Tensor to_input(const std::vector<const cv::Mat*>& rgb) {
     for (int r = 0; r < h; ++r) std::memcpy(dst + static_cast<std::size_t>(r) * w * 3, m.ptr(r), static_cast<std::size_t>(w) * 3);
   }
   // NHWC memory seen as NCHW is exactly the channels-last layout: the stem
-  // convolution is ~40x faster on it than on NCHW (FINDINGS.md).
+  // convolution is ~40x faster on it than on NCHW (0.08 ms against 3-4 ms).
   return batch.permute({0, 3, 1, 2}).to(torch::kFloat).mul_(1.0f / 255.0f);
 }
 

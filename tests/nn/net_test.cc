@@ -39,7 +39,7 @@ TEST(LrasppNet, FoldedBatchNormGivesTheSameOutput) {
 
 TEST(LrasppNet, BatchNormMomentumIsNotTorchvisions) {
   // 0.01 leaves running statistics at their initial values for hundreds of
-  // steps (FINDINGS.md); 0.1 tracks them within a few dozen.
+  // steps; 0.1 tracks them within a few dozen.
   LrasppNet net("large", 4);
   int count = 0;
   for (const auto& m : net->modules(false)) {

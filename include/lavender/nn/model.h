@@ -6,7 +6,8 @@
 // channels-last and runs under torch's inference mode. Creating or loading a
 // model sets two glibc malloc thresholds for the whole process (activation
 // buffers would otherwise be returned to the system and faulted in again on
-// every frame, see FINDINGS.md); the thread count is process-wide too.
+// every frame, which made inference 2.7x slower on 2-core virtual
+// machines); the thread count is process-wide too.
 //
 // Threading: predict_* may be called from several threads on one model;
 // training (train.h) must have the model to itself.

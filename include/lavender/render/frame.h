@@ -15,8 +15,8 @@ struct RgbdFrame {
   cv::Mat label;    // CV_8U, a render::Label per pixel, from geometry
 };
 
-// What one render call drew, for the budget (FINDINGS.md: cost follows
-// triangles on llvmpipe).
+// What one render call drew, for the budget: on llvmpipe the cost follows
+// the triangles drawn (its triangle set-up is single-threaded), not pixels.
 struct RenderStats {
   std::int64_t triangles = 0;         // camera pass: terrain + plants + weeds
   std::int64_t terrain_triangles = 0; // the terrain's part of `triangles` (skirts included)
