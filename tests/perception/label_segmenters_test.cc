@@ -8,12 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "lavender/common/error.h"
-#include "lavender/render/labels.h"
+#include "lavender/perception/labels.h"
 
 namespace lavender::perception {
 namespace {
 
-using render::Label;
+using perception::Label;
 
 cv::Mat bytes(int rows, int cols, std::initializer_list<int> values) {
   cv::Mat m(rows, cols, CV_8UC1);
