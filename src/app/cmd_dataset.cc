@@ -17,7 +17,7 @@
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/nn/dataset.h"
-#include "lavender/render/labels.h"
+#include "lavender/perception/labels.h"
 #include "lavender/render/renderer.h"
 
 namespace lavender::app {
@@ -170,7 +170,7 @@ int cmd_dataset(const Argv& argv) {
       const render::RgbdFrame frame = renderer.render_from_base(render::base_pose_on_terrain(f.terrain, pose), camera,
                                                                 lighting.at(0.0), frame_seed);
       const std::string id = nn::frame_id(i);
-      const cv::Mat mask = frame.label == static_cast<int>(render::Label::kLavender);  // 0 / 255
+      const cv::Mat mask = frame.label == static_cast<int>(perception::Label::kLavender);  // 0 / 255
       io::write_rgb(nn::rgb_path(dir, id), frame.rgb);
       io::write_gray(nn::mask_path(dir, id), mask);
       io::write_depth_mm_png(nn::depth_path(dir, id), frame.depth_m);

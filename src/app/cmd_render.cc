@@ -15,7 +15,7 @@
 #include "lavender/field/generator.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
-#include "lavender/render/labels.h"
+#include "lavender/perception/labels.h"
 #include "lavender/render/renderer.h"
 
 namespace lavender::app {
@@ -62,13 +62,13 @@ std::uint64_t parse_u64(const std::string& option, const std::string& text) {
 // Labels in colours for people, BGR: sky blue, soil brown, lavender purple,
 // weed green, other grey.
 cv::Mat colourise_labels(const cv::Mat& label) {
-  static const cv::Vec3b palette[render::kLabelCount] = {
+  static const cv::Vec3b palette[perception::kLabelCount] = {
       {235, 206, 135}, {45, 82, 139}, {211, 85, 186}, {50, 205, 50}, {128, 128, 128}};
   cv::Mat out(label.size(), CV_8UC3);
   for (int r = 0; r < label.rows; ++r) {
     for (int c = 0; c < label.cols; ++c) {
       const int l = label.at<std::uint8_t>(r, c);
-      out.at<cv::Vec3b>(r, c) = l < render::kLabelCount ? palette[l] : cv::Vec3b(255, 255, 255);
+      out.at<cv::Vec3b>(r, c) = l < perception::kLabelCount ? palette[l] : cv::Vec3b(255, 255, 255);
     }
   }
   return out;

@@ -4,7 +4,7 @@
 
 #include "lavender/common/error.h"
 #include "lavender/perception/colour_segmenter.h"
-#include "lavender/render/labels.h"
+#include "lavender/perception/labels.h"
 
 namespace lavender::perception {
 
@@ -20,7 +20,7 @@ cv::Mat OracleSegmenter::segment(const Frame& frame) {
   if (frame.label.empty() || frame.label.type() != CV_8UC1) {
     throw std::invalid_argument("oracle segmenter needs the renderer's label image");
   }
-  cv::Mat out = frame.label == static_cast<int>(render::Label::kLavender);
+  cv::Mat out = frame.label == static_cast<int>(perception::Label::kLavender);
   return out / 255;
 }
 

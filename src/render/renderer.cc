@@ -10,13 +10,15 @@
 #include <string>
 
 #include "lavender/common/error.h"
-#include "lavender/render/labels.h"
+#include "lavender/perception/labels.h"
 #include "lavender/render/noise.h"
 #include "shaders.h"
 
 namespace lavender::render {
 
 namespace {
+
+using perception::Label;
 
 constexpr int kLevels = 5;            // plant levels of detail: the model's three, and far and distant blobs made here
 constexpr int kFirstBlobLevel = 3;    // the levels made here, and their lathes' segments

@@ -8,12 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "lavender/common/error.h"
-#include "lavender/render/labels.h"
+#include "lavender/perception/labels.h"
 #include "test_scene.h"
 
 namespace lavender::render {
 namespace {
 
+using perception::Label;
 using testing::add_model;
 using testing::box_mesh;
 using testing::flat_field;

@@ -16,7 +16,7 @@ namespace lavender::perception {
 struct Frame {
   cv::Mat rgb;     // CV_8UC3, RGB order
   cv::Mat depth_m; // CV_32F, metres, 0 = no reading
-  cv::Mat label;   // CV_8U class labels from the renderer (see render/labels.h)
+  cv::Mat label;   // CV_8U class labels from the renderer (perception/labels.h)
   cv::Mat mask;    // CV_8U recorded mask, nonzero = crop
 };
 

@@ -12,7 +12,7 @@ namespace lavender::render {
 struct RgbdFrame {
   cv::Mat rgb;      // CV_8UC3, RGB order
   cv::Mat depth_m;  // CV_32F, metres along the optical axis; 0 = no reading (sky, out of range, hole)
-  cv::Mat label;    // CV_8U, a render::Label per pixel, from geometry
+  cv::Mat label;    // CV_8U, a perception::Label per pixel (perception/labels.h), from geometry
 };
 
 // What one render call drew, for the budget (FINDINGS.md: cost follows
