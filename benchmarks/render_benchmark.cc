@@ -19,7 +19,7 @@ using namespace lavender;
 
 struct World {
   field::Field field;
-  render::ModelMeshes meshes;
+  mesh::ModelMeshes meshes;
   std::unique_ptr<render::Renderer> renderer;
   const field::Corridor* corridor = nullptr;
 };

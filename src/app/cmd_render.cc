@@ -132,7 +132,7 @@ int cmd_render(const Argv& argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const field::WorldSpec spec = field::load_world(world, world_sets);
   const field::Field f = field::generate_field(spec, seed, assets);
-  const render::ModelMeshes meshes = render::load_model_meshes(f);
+  const mesh::ModelMeshes meshes = render::load_model_meshes(f);
   const auto t1 = std::chrono::steady_clock::now();
   render::Renderer renderer(f, meshes, cfg.render, device);
   const auto t2 = std::chrono::steady_clock::now();

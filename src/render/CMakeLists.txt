@@ -3,7 +3,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 lavender_module(render
-  SOURCES camera.cc on_terrain.cc lighting.cc noise.cc egl_context.cc model_meshes.cc renderer.cc
+  SOURCES camera.cc on_terrain.cc lighting.cc noise.cc params.cc egl_context.cc field_meshes.cc renderer.cc
   DEPS lavender_field lavender_mesh lavender_perception lavender_config lavender_common lavender_geometry
        opencv_core Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::EPOXY)

@@ -432,7 +432,7 @@ struct Renderer::Gl {
 
   void build_programs();
   int upload_mesh(const mesh::Mesh& m, bool may_cull);
-  void upload_models(const field::Field& field, const ModelMeshes& model_meshes);
+  void upload_models(const field::Field& field, const mesh::ModelMeshes& model_meshes);
   void bake_levels();
   void upload_terrain(const field::Terrain& terrain);
   void ensure_framebuffer(int w, int h);
@@ -525,7 +525,7 @@ int Renderer::Gl::upload_mesh(const mesh::Mesh& m, bool may_cull) {
   return static_cast<int>(meshes.size()) - 1;
 }
 
-void Renderer::Gl::upload_models(const field::Field& field, const ModelMeshes& model_meshes) {
+void Renderer::Gl::upload_models(const field::Field& field, const mesh::ModelMeshes& model_meshes) {
   if (model_meshes.size() != field.models.size()) {
     throw InputError("renderer: " + std::to_string(model_meshes.size()) + " model meshes given for " +
                      std::to_string(field.models.size()) + " models in field " + field.name);
@@ -915,16 +915,12 @@ std::int64_t Renderer::Gl::draw_list(const DrawList& list, GLint label_uniform, 
   return triangles;
 }
 
-Renderer::Renderer(const field::Field& field, const ModelMeshes& meshes, const RenderParams& params,
+Renderer::Renderer(const field::Field& field, const mesh::ModelMeshes& meshes, const RenderParams& params,
                    DeviceChoice device)
     : context_(std::make_unique<EglContext>(device)), gl_(std::make_unique<Gl>()) {
+  // Parameters built in code meet the rules a file's would: the same reader checks them.
+  config::read_document<RenderParams>(config::from_string(config::to_json(params).dump(), "render parameters"));
   gl_->params = params;
-  if (params.lod_coarse_m < params.lod_medium_m || params.lod_far_m < params.lod_coarse_m ||
-      params.lod_distant_m < params.lod_far_m) {
-    throw InputError("render: lod_medium_m <= lod_coarse_m <= lod_far_m <= lod_distant_m must hold, got " +
-                     std::to_string(params.lod_medium_m) + ", " + std::to_string(params.lod_coarse_m) + ", " +
-                     std::to_string(params.lod_far_m) + ", " + std::to_string(params.lod_distant_m));
-  }
   gl_->build_programs();
   gl_->upload_models(field, meshes);
   gl_->upload_terrain(field.terrain);

@@ -11,4 +11,4 @@ lavender_module(sim
     run.cc
     plan.cc
     batch.cc
-  DEPS lavender_field lavender_render lavender_physics lavender_control lavender_perception lavender_io lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc)
+  DEPS lavender_field lavender_mesh lavender_render lavender_physics lavender_control lavender_perception lavender_io lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc)

@@ -7,6 +7,7 @@
 #include "lavender/common/error.h"
 #include "lavender/field/generator.h"
 #include "lavender/field/spec.h"
+#include "lavender/render/renderer.h"
 
 namespace lavender::sim {
 namespace fs = std::filesystem;

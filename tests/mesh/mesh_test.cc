@@ -7,6 +7,7 @@
 #include "lavender/common/error.h"
 #include "lavender/field/models.h"
 #include "lavender/mesh/mesh.h"
+#include "lavender/mesh/model_meshes.h"
 #include "lavender/mesh/ply.h"
 
 namespace fs = std::filesystem;
@@ -80,6 +81,23 @@ TEST(LoadMesh, BadFilesAreInputErrorsNamingTheFile) {
         },
         InputError);
   }
+}
+
+TEST(ModelMeshes, LevelsLoadFromTheirPathsAndAnEmptyPathStaysNull) {
+  const fs::path dir = temp_dir("levels");
+  Mesh fine, coarse;
+  fine.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  fine.indices = {0, 1, 2, 1, 3, 2};
+  coarse.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  coarse.indices = {0, 1, 2};
+  lavender::mesh::write_ply(dir / "fine.ply", fine);
+  lavender::mesh::write_ply(dir / "coarse.ply", coarse);
+  const auto levels = lavender::mesh::load_model_levels({dir / "fine.ply", "", dir / "coarse.ply"});
+  ASSERT_TRUE(levels[0] && levels[2]);
+  EXPECT_EQ(levels[0]->triangle_count(), 2u);
+  EXPECT_EQ(levels[1], nullptr);  // the renderer reuses the fine level there
+  EXPECT_EQ(levels[2]->triangle_count(), 1u);
+  EXPECT_THROW(lavender::mesh::load_model_levels({dir / "missing.ply", "", ""}), InputError);
 }
 
 TEST(Assets, EveryMeshLoadsWithinItsTriangleBudget) {

@@ -59,6 +59,9 @@ TEST(RenderCommand, BadInputExitsWithStatus2) {
   r = run_lavender("render " + kWorld + " --pose 1,2,0 --set camera.depth_min_m=20" + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("camera.depth_max_m: must be > depth_min_m"), std::string::npos) << r.err;
+  r = run_lavender("render " + kWorld + " --pose 1,2,0 --set render.lod_far_m=2" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--set: render.lod_far_m: must be >= lod_coarse_m (3), got 2"), std::string::npos) << r.err;
   r = run_lavender("render " + kWorld + " --pose 1,2,0" + out + " --seed -1");
   EXPECT_EQ(r.status, 2);
   r = run_lavender("render " + kWorld + " --pose 1,2,0");

@@ -108,7 +108,7 @@ TEST(Renderer, FullPoseWithRollReadsRayDepth) {
 
 struct PlantScene {
   field::Field field = flat_field();
-  ModelMeshes meshes;
+  mesh::ModelMeshes meshes;
   PlantScene() {
     const int lavender = add_model(field, meshes, field::InstanceKind::kLavender,
                                    {box_mesh(0.2, 0.2, 0.8), nullptr, nullptr});
@@ -226,7 +226,7 @@ TEST(Renderer, DepthLabelsOutputsMatchTheFullFrame) {
 
 TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
   field::Field field = flat_field();
-  ModelMeshes meshes;
+  mesh::ModelMeshes meshes;
   // Three levels told apart by their triangle counts: 36, 24, 12.
   auto boxes = [](int n) {
     auto m = std::make_shared<mesh::Mesh>();
@@ -262,7 +262,7 @@ TEST(Renderer, BakedLevelsArePlacedTintedAndLabelledLikeInstances) {
   // scaled and tinted plant and weed at 5 m (coarse, baked) must give the
   // frame that the instanced path gives when the levels are pushed out.
   field::Field field = flat_field();
-  ModelMeshes meshes;
+  mesh::ModelMeshes meshes;
   const auto box = box_mesh(0.25, 0.15, 0.5);
   const int plant = add_model(field, meshes, field::InstanceKind::kLavender, {box, box, box});
   const int weed = add_model(field, meshes, field::InstanceKind::kWeed, {box, box, box});

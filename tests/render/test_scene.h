@@ -6,6 +6,7 @@
 
 #include "lavender/field/field.h"
 #include "lavender/mesh/mesh.h"
+#include "lavender/mesh/model_meshes.h"
 #include "lavender/render/renderer.h"
 
 namespace lavender::render::testing {
@@ -48,7 +49,7 @@ inline field::Field flat_field(double x0 = -5, double x1 = 45, double y0 = -20, 
 }
 
 // Adds a model whose three levels are the given meshes; returns its index.
-inline int add_model(field::Field& f, ModelMeshes& meshes, field::InstanceKind kind,
+inline int add_model(field::Field& f, mesh::ModelMeshes& meshes, field::InstanceKind kind,
                      std::array<std::shared_ptr<const mesh::Mesh>, 3> lods) {
   field::Model m;
   m.name = "model_" + std::to_string(f.models.size());

@@ -117,6 +117,7 @@ TEST(Loop, BadScenariosExitWithStatusTwoBeforeAnyRun) {
   expect_bad(base + "perception: {segmenter: magic}\n", "", "s.yaml: perception.segmenter: must be one of");
   expect_bad(base + "corridors: [7]\n", "", "corridors:");
   expect_bad(base, "--set physics.rate_hz=-240", "--set: physics.rate_hz: must be in [10, 10000], got -240");
+  expect_bad(base, "--set render.lod_coarse_m=0.5", "--set: render.lod_coarse_m: must be >= lod_medium_m (1), got 0.5");
   expect_bad(base + "runs: {list: [{seed: 1, set: [controller.window=0]}]}\n", "",
              "runs.list[0].set: controller.window: must be an integer >= 1, got 0");
 }

@@ -108,6 +108,10 @@ TEST_F(PlanTest, ErrorsNameTheFileAndKey) {
   EXPECT_THAT(error("start: {lateral_m: {kind: uniform, min: 1, max: 0}}\n"), HasSubstr("start.lateral_m.max: must be >= min"));
   EXPECT_THAT(error("", {"world.rows.pitch_m=-1"}), HasSubstr("rows.pitch_m"));
   EXPECT_THAT(error("corridors: [3]\n"), HasSubstr("drives corridor 3 but"));
+  // Every parameter struct is checked here, per run: render's too.
+  EXPECT_THAT(error("render: {lod_far_m: 2}\n"), HasSubstr("s.yaml: render.lod_far_m: must be >= lod_coarse_m (3), got 2"));
+  EXPECT_THAT(error("runs: {list: [{seed: 1, set: [render.lod_distant_m=5]}]}\n"),
+              HasSubstr("runs.list[0].set: render.lod_distant_m: must be >= lod_far_m (7), got 5"));
 }
 
 }  // namespace

@@ -17,7 +17,7 @@
 #include "lavender/physics/params.h"
 #include "lavender/render/camera.h"
 #include "lavender/render/lighting.h"
-#include "lavender/render/renderer.h"
+#include "lavender/render/params.h"
 
 namespace lavender::sim {
 

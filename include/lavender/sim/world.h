@@ -7,15 +7,15 @@
 #include <memory>
 
 #include "lavender/field/field.h"
+#include "lavender/mesh/model_meshes.h"
 #include "lavender/physics/urdf_model.h"
-#include "lavender/render/renderer.h"
 #include "lavender/sim/scenario.h"
 
 namespace lavender::sim {
 
 struct World {
   field::Field field;
-  render::ModelMeshes meshes;
+  mesh::ModelMeshes meshes;
   physics::RobotModel robot;
 };
 
