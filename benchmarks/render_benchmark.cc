@@ -20,7 +20,9 @@ using namespace lavender;
 struct World {
   field::Field field;
   mesh::ModelMeshes meshes;
-  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::Context> context;
+  std::unique_ptr<render::Scene> scene;
+  std::unique_ptr<render::View> view;
   const field::Corridor* corridor = nullptr;
 };
 
@@ -31,7 +33,9 @@ World& world() {
     const field::WorldSpec spec = field::load_world(root / "worlds/tuscania_a.yaml");
     w.field = field::generate_field(spec, 1, root / "assets");
     w.meshes = render::load_model_meshes(w.field);
-    w.renderer = std::make_unique<render::Renderer>(w.field, w.meshes);
+    w.context = std::make_unique<render::Context>();
+    w.scene = std::make_unique<render::Scene>(*w.context, w.field, w.meshes);
+    w.view = std::make_unique<render::View>(*w.scene);
     w.corridor = &w.field.corridors[w.field.corridors.size() / 2];
     return w;
   }();
@@ -64,12 +68,12 @@ void BM_RenderFrame(benchmark::State& state) {
   std::uint64_t frame = 0;
   std::int64_t shadow_triangles = 0;
   for (auto _ : state) {
-    render::RgbdFrame f = w.renderer->render_from_base(poses[frame % poses.size()], camera, lighting, frame, outputs);
+    render::RgbdFrame f = w.view->render_from_base(poses[frame % poses.size()], camera, lighting, frame, outputs);
     benchmark::DoNotOptimize(f.depth_m.data);
-    shadow_triangles += w.renderer->last_stats().shadow_triangles;
+    shadow_triangles += w.view->last_stats().shadow_triangles;
     ++frame;
   }
-  const render::RenderStats& s = w.renderer->last_stats();
+  const render::RenderStats& s = w.view->last_stats();
   state.counters["triangles"] = static_cast<double>(s.triangles);
   state.counters["shadow_tris"] = static_cast<double>(shadow_triangles) / static_cast<double>(frame);  // per frame
   state.counters["terrain_tris"] = static_cast<double>(s.terrain_triangles);

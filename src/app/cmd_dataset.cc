@@ -144,6 +144,7 @@ int cmd_dataset(const Argv& argv) {
   std::filesystem::create_directories(dir);
   const Rng root(seed);
   std::string index;
+  render::Context context;  // one for every field's scene
   for (int first = 0, field_number = 0; first < frames; first += per_field, ++field_number) {
     const std::string& world = worlds[field_number % worlds.size()];
     Rng field_rng = root.stream("field " + std::to_string(field_number));
@@ -159,7 +160,8 @@ int cmd_dataset(const Argv& argv) {
     }
     const std::filesystem::path beside = std::filesystem::path(world).parent_path() / ".." / "assets";
     const field::Field f = field::generate_field(spec, field_seed, std::filesystem::exists(beside) ? beside : "assets");
-    render::Renderer renderer(f, render::load_model_meshes(f));
+    const render::Scene scene(context, f, render::load_model_meshes(f));
+    render::View view(scene);
     for (int i = first; i < std::min(frames, first + per_field); ++i) {
       Rng rng = root.stream("frame " + std::to_string(i));
       const std::string& kind = lightings[rng.uniform_int(0, static_cast<int>(lightings.size()) - 1)];
@@ -167,8 +169,8 @@ int cmd_dataset(const Argv& argv) {
       const render::CameraParams camera = draw_camera(rng);
       const geometry::Pose2 pose = draw_pose(f, rng);
       const std::uint64_t frame_seed = rng.next_u64();
-      const render::RgbdFrame frame = renderer.render_from_base(render::base_pose_on_terrain(f.terrain, pose), camera,
-                                                                lighting.at(0.0), frame_seed);
+      const render::RgbdFrame frame =
+          view.render_from_base(render::base_pose_on_terrain(f.terrain, pose), camera, lighting.at(0.0), frame_seed);
       const std::string id = nn::frame_id(i);
       const cv::Mat mask = frame.label == static_cast<int>(perception::Label::kLavender);  // 0 / 255
       io::write_rgb(nn::rgb_path(dir, id), frame.rgb);

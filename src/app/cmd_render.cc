@@ -134,20 +134,22 @@ int cmd_render(const Argv& argv) {
   const field::Field f = field::generate_field(spec, seed, assets);
   const mesh::ModelMeshes meshes = render::load_model_meshes(f);
   const auto t1 = std::chrono::steady_clock::now();
-  render::Renderer renderer(f, meshes, cfg.render, device);
+  render::Context context(device);
+  const render::Scene scene(context, f, meshes, cfg.render);
+  render::View view(scene);
   const auto t2 = std::chrono::steady_clock::now();
   const Eigen::Isometry3d base = render::base_pose_on_terrain(f.terrain, pose);
   const render::Lighting lighting = cfg.lighting.at(time_s);
-  const render::RgbdFrame frame = renderer.render_from_base(base, cfg.camera, lighting, frame_seed);
+  const render::RgbdFrame frame = view.render_from_base(base, cfg.camera, lighting, frame_seed);
   const auto t3 = std::chrono::steady_clock::now();
-  const render::RenderStats s = renderer.last_stats();  // the repeats below reuse the shadow map
+  const render::RenderStats s = view.last_stats();  // the repeats below reuse the shadow map
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   // Timing only: the repeats' frames are identical to the first and dropped.
   std::vector<double> times;
   const std::clock_t cpu0 = std::clock();
   for (int i = 1; i < repeat; ++i) {
     const auto a = std::chrono::steady_clock::now();
-    renderer.render_from_base(base, cfg.camera, lighting, frame_seed);
+    view.render_from_base(base, cfg.camera, lighting, frame_seed);
     times.push_back(ms(a, std::chrono::steady_clock::now()));
   }
   const std::clock_t cpu1 = std::clock();
@@ -173,7 +175,7 @@ int cmd_render(const Argv& argv) {
                 {"instances_culled", s.instances_culled},
                 {"instances_per_level", s.instances_per_level},
                 {"draw_calls", s.draw_calls}};
-  const render::ContextInfo& gl = renderer.context_info();
+  const render::ContextInfo& gl = context.info();
   j["gl"] = {{"platform", gl.platform}, {"device", gl.device}, {"renderer", gl.renderer}, {"version", gl.version}};
   io::write_file_atomic(dir / "render.json", j.dump(2) + "\n");
 

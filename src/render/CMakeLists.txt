@@ -3,7 +3,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 lavender_module(render
-  SOURCES camera.cc on_terrain.cc lighting.cc noise.cc params.cc egl_context.cc field_meshes.cc renderer.cc
+  SOURCES
+    # the camera, lighting and quality settings, sensor noise
+    camera.cc on_terrain.cc lighting.cc params.cc noise.cc field_meshes.cc
+    # the CPU parts of a frame: no GL
+    far_mesh.cc terrain_chunks.cc scene_tables.cc culling.cc projection.cc
+    # GL: the three lifetimes and the frame's passes
+    egl_context.cc gl.cc context.cc scene.cc view.cc renderer.cc
   DEPS lavender_field lavender_mesh lavender_perception lavender_config lavender_common lavender_geometry
        opencv_core Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::EPOXY)

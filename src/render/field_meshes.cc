@@ -1,6 +1,6 @@
-// load_model_meshes (renderer.h): a field's models' meshes, from the paths
-// the generator resolved. Apart from renderer.cc: it needs no GL.
-#include "lavender/render/renderer.h"
+// load_model_meshes (scene.h): a field's models' meshes, from the paths the
+// generator resolved. No GL.
+#include "lavender/render/scene.h"
 
 namespace lavender::render {
 

@@ -1,6 +1,12 @@
+// The lighting schedule (lighting.h) and the terms the shaders take from it
+// (light_terms.h).
 #include "lavender/render/lighting.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "light_terms.h"
+#include "projection.h"
 
 namespace lavender::render {
 
@@ -72,6 +78,54 @@ Lighting LightingParams::at(double time_s) const {
   out.sky_colour = Eigen::Vector3f(static_cast<float>(sky_colour[0]), static_cast<float>(sky_colour[1]),
                                    static_cast<float>(sky_colour[2]));
   out.shadows = shadows;
+  return out;
+}
+
+LightTerms light_terms(const Lighting& lighting) {
+  LightTerms t;
+  // Direct sun dimmed by clouds, its share returned as diffuse fill.
+  t.sun = lighting.sun_direction.normalized();
+  const double sun_up = std::max(0.0, t.sun.z());
+  t.direct = t.sun.z() > 0 ? lighting.sun_strength * (1.0 - 0.9 * lighting.cloud_cover) : 0.0;
+  t.diffuse = lighting.ambient + 0.6 * lighting.sun_strength * 0.9 * lighting.cloud_cover * sun_up;
+  const Eigen::Vector3f sky = lighting.sky_colour;
+  const Eigen::Vector3f grey = Eigen::Vector3f::Constant(sky.mean() * 0.5f + 0.35f);
+  const float cloud = static_cast<float>(lighting.cloud_cover);
+  t.zenith = sky * (1 - cloud) + grey * cloud;
+  t.horizon = (t.zenith * 0.4f + Eigen::Vector3f(0.85f, 0.88f, 0.92f) * 0.6f) * (0.6f + 0.4f * cloud);
+  // Fill light takes the sky's hue, half way to white.
+  const Eigen::Vector3f fill_hue = (t.zenith / std::max(t.zenith.mean(), 1e-3f) + Eigen::Vector3f::Ones()) * 0.5f;
+  t.fill = fill_hue * static_cast<float>(t.diffuse);
+  t.bounce = Eigen::Vector3f(0.25f, 0.2f, 0.15f) * static_cast<float>(t.diffuse + t.direct * sun_up);
+  t.sun_colour = Eigen::Vector3f(1.0f, 0.97f, 0.9f) * static_cast<float>(t.direct);
+  t.glow = Eigen::Vector3f(1.0f, 0.95f, 0.85f) * static_cast<float>(t.direct);
+  t.shadows = lighting.shadows && t.direct > 0 && t.sun.z() > 0.05;
+  return t;
+}
+
+ShadowPlacement place_shadow_map(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward_axis, const Eigen::Vector3d& sun,
+                                 double extent_m) {
+  Eigen::Vector3d forward(forward_axis.x(), forward_axis.y(), 0);
+  forward = forward.norm() > 1e-6 ? forward.normalized() : Eigen::Vector3d::UnitX();
+  const double half = extent_m / 2;
+  const Eigen::Vector3d ahead = eye + forward * (half * 0.7);
+  ShadowPlacement out;
+  out.cell = Eigen::Vector2d(std::round(ahead.x()), std::round(ahead.y()));
+  const Eigen::Vector3d centre(out.cell.x(), out.cell.y(), 0.0);  // z = 0 is the field's mean ground
+  // Light frame: z towards the sun.
+  const Eigen::Vector3d lz = sun;
+  const Eigen::Vector3d lx = (std::abs(lz.z()) < 0.99 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).cross(lz).normalized();
+  const Eigen::Vector3d ly = lz.cross(lx);
+  Eigen::Matrix3d r;
+  r.row(0) = lx.transpose();
+  r.row(1) = ly.transpose();
+  r.row(2) = lz.transpose();
+  const double reach = 20.0;  // metres along the sun ray either side of the centre
+  Eigen::Matrix4d light_view = Eigen::Matrix4d::Identity();
+  light_view.topLeftCorner<3, 3>() = r;
+  light_view.topRightCorner<3, 1>() = -(r * centre) - Eigen::Vector3d(0, 0, reach);
+  out.light_view_proj = orthographic(half, 0.0, 2 * reach) * light_view;
+  out.bias = 0.02 / (2 * reach);  // 2 cm, in depth units
   return out;
 }
 

@@ -15,6 +15,7 @@
 
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
+#include "lavender/render/renderer.h"
 #include "lavender/sim/plots.h"
 #include "lavender/sim/report.h"
 
@@ -25,10 +26,12 @@ RunResult run_here(const RunPlan& run, const fs::path& run_dir, const SegmenterF
                    const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto world = load_world(run.params.world, run.params.robot, run.seed);
-  render::Renderer renderer(world->field, world->meshes, run.params.render);
+  render::Context context;
+  const render::Scene scene(context, world->field, world->meshes, run.params.render);
+  render::View view(scene);
   auto segmenter = make_segmenter(run.params.perception);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  RunResult r = simulate(*world, run, renderer, *segmenter, progress);
+  RunResult r = simulate(*world, run, view, *segmenter, progress);
   r.timing.setup_s += setup;
   const auto t1 = std::chrono::steady_clock::now();
   write_run_files(run_dir, r, run.params.loop.trajectory_every_ticks);

@@ -80,7 +80,7 @@ RunResult named_result(const RunPlan& plan) {
   return r;
 }
 
-RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& renderer,
+RunResult simulate(const World& world, const RunPlan& plan, render::View& view,
                    perception::Segmenter& segmenter, const ProgressFn& progress) {
   const auto wall0 = Clock::now();
   const ScenarioParams& p = plan.params;
@@ -125,8 +125,8 @@ RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& re
       render::RgbdFrame frame;
       {
         Stopwatch w(r.timing.render_s);
-        frame = renderer.render_from_base(state.world_from_base, p.camera, p.lighting.at(t), camera_rng.next_u64(),
-                                          outputs);
+        frame = view.render_from_base(state.world_from_base, p.camera, p.lighting.at(t), camera_rng.next_u64(),
+                                      outputs);
       }
       cv::Mat mask;
       const int pw = p.perception.width, ph = p.perception.height;

@@ -19,6 +19,7 @@ using testing::add_model;
 using testing::box_mesh;
 using testing::flat_field;
 using testing::instance;
+using testing::Rig;
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -34,13 +35,18 @@ constexpr double kDepthTolerance = 1e-3;
 std::uint8_t label_at(const RgbdFrame& f, int v, int u) { return f.label.at<std::uint8_t>(v, u); }
 float depth_at(const RgbdFrame& f, int v, int u) { return f.depth_m.at<float>(v, u); }
 
+// The same size, type and bytes (continuous matrices).
+bool same(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && std::equal(a.datastart, a.dataend, b.datastart);
+}
+
 TEST(Renderer, FlatSoilReadsAnalyticDepth) {
   const field::Field field = flat_field();
-  Renderer renderer(field, {});
+  Rig rig(field);
   const CameraParams camera;  // D435 at 224 x 224, 0.55 m up, pitched 15° down
   ASSERT_EQ(camera.width, 224);
   const Eigen::Isometry3d base = base_pose(2.0, 1.0, 0.0, 0.0, 0.0, 0.3);
-  const RgbdFrame frame = renderer.render_from_base(base, camera, LightingParams{}.at(0), 1);
+  const RgbdFrame frame = rig.view.render_from_base(base, camera, LightingParams{}.at(0), 1);
   ASSERT_EQ(frame.depth_m.rows, 224);
   ASSERT_EQ(frame.depth_m.cols, 224);
   ASSERT_EQ(frame.depth_m.type(), CV_32F);
@@ -84,13 +90,13 @@ TEST(Renderer, FullPoseWithRollReadsRayDepth) {
   // A rolled and pitched base: depth from intersecting each pixel's ray with
   // the ground, in double precision.
   const field::Field field = flat_field();
-  Renderer renderer(field, {});
+  Rig rig(field);
   CameraParams camera;
   camera.width = 160;
   camera.height = 120;
   const Eigen::Isometry3d base = base_pose(5.0, -2.0, 0.1, 0.08, -0.05, -0.7);
   const Eigen::Isometry3d cam = world_from_camera(base, camera.mount);
-  const RgbdFrame frame = renderer.render(cam, camera, LightingParams{}.at(0), 1);
+  const RgbdFrame frame = rig.view.render(cam, camera, LightingParams{}.at(0), 1);
   const Intrinsics k = intrinsics(camera);
   int checked = 0;
   for (int v = 40; v < 120; v += 13) {
@@ -128,10 +134,10 @@ struct PlantScene {
 
 TEST(Renderer, PlantStraightAheadIsLavenderAtItsDistance) {
   PlantScene scene;
-  Renderer renderer(scene.field, scene.meshes);
+  Rig rig(scene.field, scene.meshes);
   const CameraParams camera = PlantScene::level_camera();
   const RgbdFrame frame =
-      renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, LightingParams{}.at(0), 1);
+      rig.view.render_from_base(Eigen::Isometry3d::Identity(), camera, LightingParams{}.at(0), 1);
   const Intrinsics k = intrinsics(camera);
   // The face spans y in [-0.2, 0.2] at 2.4 m: columns cx -+ fx * 0.2 / 2.4 = 112 -+ 13.5.
   for (int u : {100, 106, 112, 118, 124}) {
@@ -162,7 +168,7 @@ TEST(Renderer, PlantStraightAheadIsLavenderAtItsDistance) {
   // column 180 passes it.
   EXPECT_EQ(label_at(frame, 120, 195), static_cast<int>(Label::kWeed));
   EXPECT_EQ(label_at(frame, 120, 180), static_cast<int>(Label::kSoil));
-  EXPECT_EQ(renderer.last_stats().instances_drawn, 2);
+  EXPECT_EQ(rig.view.last_stats().instances_drawn, 2);
 }
 
 TEST(Renderer, SamePoseTwiceGivesIdenticalBytes) {
@@ -174,23 +180,19 @@ TEST(Renderer, SamePoseTwiceGivesIdenticalBytes) {
   const Eigen::Isometry3d base = base_pose(0.3, 0.1, 0, 0, 0, 0.05);
   const Lighting light = LightingParams{}.at(0);
   ASSERT_TRUE(light.shadows);
-  auto same = [](const cv::Mat& a, const cv::Mat& b) {
-    return a.size() == b.size() && a.type() == b.type() &&
-           std::equal(a.datastart, a.dataend, b.datastart);  // continuous matrices
-  };
   RgbdFrame a, b, c, other_seed;
   {
-    Renderer renderer(scene.field, scene.meshes);
-    a = renderer.render_from_base(base, camera, light, 42);
+    Rig rig(scene.field, scene.meshes);
+    a = rig.view.render_from_base(base, camera, light, 42);
     // Elsewhere in between: the shadow map is redrawn for another cell, and
     // must come back the same.
-    renderer.render_from_base(base_pose(-2.5, 0.8, 0, 0, 0, 0.4), camera, light, 42);
-    b = renderer.render_from_base(base, camera, light, 42);
-    other_seed = renderer.render_from_base(base, camera, light, 43);
+    rig.view.render_from_base(base_pose(-2.5, 0.8, 0, 0, 0, 0.4), camera, light, 42);
+    b = rig.view.render_from_base(base, camera, light, 42);
+    other_seed = rig.view.render_from_base(base, camera, light, 43);
   }
   {
-    Renderer fresh(scene.field, scene.meshes);
-    c = fresh.render_from_base(base, camera, light, 42);
+    Rig fresh(scene.field, scene.meshes);
+    c = fresh.view.render_from_base(base, camera, light, 42);
   }
   EXPECT_TRUE(same(a.rgb, b.rgb));
   EXPECT_TRUE(same(a.depth_m, b.depth_m));
@@ -204,17 +206,78 @@ TEST(Renderer, SamePoseTwiceGivesIdenticalBytes) {
   EXPECT_FALSE(same(a.rgb, other_seed.rgb));
 }
 
+TEST(Renderer, FramesDoNotDependOnWhatTheContextDrewBefore) {
+  // A long-lived worker keeps one Context, caches Scenes and makes a View
+  // per run. Run A alone; then, on one Context, A, then B on another scene
+  // (another size, and depth and labels only in turn), then A again with a
+  // fresh View on the cached Scene: A's bytes each time.
+  PlantScene a;
+  field::Field b_field = flat_field(-10, 30, -8, 8, 0.2);
+  mesh::ModelMeshes b_meshes;
+  const int bush = add_model(b_field, b_meshes, field::InstanceKind::kLavender, {box_mesh(0.3, 0.3, 0.6), nullptr, nullptr});
+  for (double x = 1; x < 25; x += 0.8) b_field.plants.push_back(instance(field::InstanceKind::kLavender, bush, {x, 0.7, 0}));
+  RenderParams b_params;
+  b_params.shadow_map_px = 256;
+  CameraParams camera;
+  camera.depth_noise.sigma_at_1m_m = 0.002;
+  camera.rgb_noise = 2.0;
+  CameraParams b_camera = camera;
+  b_camera.width = 320;
+  b_camera.height = 240;
+  const Lighting light = LightingParams{}.at(0);
+  // Two shadow-map cells and back: the map is drawn, redrawn, then redrawn again.
+  const std::vector<Eigen::Isometry3d> poses = {base_pose(0.3, 0.1, 0, 0, 0, 0.05), base_pose(-2.5, 0.8, 0, 0, 0, 0.4),
+                                                base_pose(0.3, 0.1, 0, 0, 0, 0.05)};
+  const auto run = [&](View& view, const CameraParams& cam, RenderOutputs outputs) {
+    std::vector<RgbdFrame> frames;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      frames.push_back(view.render_from_base(poses[i], cam, light, 100 + i, outputs));
+    }
+    return frames;
+  };
+  std::vector<RgbdFrame> alone;
+  {
+    Rig rig(a.field, a.meshes);
+    alone = run(rig.view, camera, RenderOutputs::kAll);
+  }
+  Context context;
+  const Scene a_scene(context, a.field, a.meshes), b_scene(context, b_field, b_meshes, b_params);
+  std::vector<std::vector<RgbdFrame>> runs_of_a;
+  {
+    View view(a_scene);
+    runs_of_a.push_back(run(view, camera, RenderOutputs::kAll));
+    runs_of_a.push_back(run(view, camera, RenderOutputs::kAll));  // the same View, reused
+  }
+  {
+    View view(b_scene);
+    const auto b = run(view, b_camera, RenderOutputs::kAll);
+    run(view, b_camera, RenderOutputs::kDepthLabels);
+    ASSERT_GT(cv::countNonZero(b[0].label == static_cast<int>(Label::kLavender)), 100);
+  }
+  View fresh(a_scene);
+  runs_of_a.push_back(run(fresh, camera, RenderOutputs::kAll));
+  for (const auto& frames : runs_of_a) {
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      EXPECT_TRUE(same(frames[i].rgb, alone[i].rgb)) << i;
+      EXPECT_TRUE(same(frames[i].depth_m, alone[i].depth_m)) << i;
+      EXPECT_TRUE(same(frames[i].label, alone[i].label)) << i;
+    }
+  }
+  // And the frames are not all alike: the poses see different things.
+  EXPECT_FALSE(same(alone[0].rgb, alone[1].rgb));
+}
+
 TEST(Renderer, DepthLabelsOutputsMatchTheFullFrame) {
   // The depth-and-labels frame (the oracle segmenter's) has no colour, and
   // its depth and labels are the full frame's, byte for byte: the same
   // geometry, culling and levels, and invariant positions in both programs.
   PlantScene scene;
-  Renderer renderer(scene.field, scene.meshes);
+  Rig rig(scene.field, scene.meshes);
   const CameraParams camera;
   const Lighting light = LightingParams{}.at(0);
   for (const Eigen::Isometry3d& base : {base_pose(0.3, 0.1, 0, 0, 0, 0.05), base_pose(-1.0, 0.4, 0.02, 0.03, -0.02, -0.2)}) {
-    const RgbdFrame all = renderer.render_from_base(base, camera, light, 7);
-    const RgbdFrame dl = renderer.render_from_base(base, camera, light, 7, RenderOutputs::kDepthLabels);
+    const RgbdFrame all = rig.view.render_from_base(base, camera, light, 7);
+    const RgbdFrame dl = rig.view.render_from_base(base, camera, light, 7, RenderOutputs::kDepthLabels);
     EXPECT_TRUE(dl.rgb.empty());
     ASSERT_EQ(dl.depth_m.size(), all.depth_m.size());
     ASSERT_EQ(dl.label.size(), all.label.size());
@@ -245,9 +308,9 @@ TEST(Renderer, LevelOfDetailFollowsDistanceAndCullsOutOfView) {
     field.plants.push_back(instance(field::InstanceKind::kLavender, model, {x, 0, 0}));
   }
   field.plants.push_back(instance(field::InstanceKind::kLavender, model, {-3.0, 0, 0}));  // behind
-  Renderer renderer(field, meshes);  // levels change at 1, 3, 7 and 14 m
-  renderer.render_from_base(Eigen::Isometry3d::Identity(), CameraParams{}, LightingParams{}.at(0), 1);
-  const RenderStats& s = renderer.last_stats();
+  Rig rig(field, meshes);  // levels change at 1, 3, 7 and 14 m
+  rig.view.render_from_base(Eigen::Isometry3d::Identity(), CameraParams{}, LightingParams{}.at(0), 1);
+  const RenderStats& s = rig.view.last_stats();
   EXPECT_EQ(s.instances_drawn, 5);
   EXPECT_EQ(s.instances_culled, 1);
   // The far and distant levels are the renderer's own 15- and 9-triangle lathes.
@@ -271,15 +334,18 @@ TEST(Renderer, BakedLevelsArePlacedTintedAndLabelledLikeInstances) {
   field.weeds.push_back(instance(field::InstanceKind::kWeed, weed, {5.2, -0.6, 0}, -0.4, 0.8));
   RenderParams instanced;
   instanced.lod_medium_m = instanced.lod_coarse_m = instanced.lod_far_m = instanced.lod_distant_m = 100;
-  Renderer baked_renderer(field, meshes), instanced_renderer(field, meshes, instanced);
+  // One Context, two Scenes of the same field.
+  Context context;
+  const Scene baked_scene(context, field, meshes), instanced_scene(context, field, meshes, instanced);
+  View baked_view(baked_scene), instanced_view(instanced_scene);
   const CameraParams camera = PlantScene::level_camera();
   LightingParams light;
   light.shadows = false;
-  const RgbdFrame baked = baked_renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
-  EXPECT_EQ(baked_renderer.last_stats().instances_per_level, (std::array<int, 5>{0, 0, 2, 0, 0}));
+  const RgbdFrame baked = baked_view.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
+  EXPECT_EQ(baked_view.last_stats().instances_per_level, (std::array<int, 5>{0, 0, 2, 0, 0}));
   const RgbdFrame reference =
-      instanced_renderer.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
-  EXPECT_EQ(instanced_renderer.last_stats().instances_per_level, (std::array<int, 5>{2, 0, 0, 0, 0}));
+      instanced_view.render_from_base(Eigen::Isometry3d::Identity(), camera, light.at(0), 1);
+  EXPECT_EQ(instanced_view.last_stats().instances_per_level, (std::array<int, 5>{2, 0, 0, 0, 0}));
   // Float placement on the CPU instead of the GPU: a pixel may flip at an
   // edge, nothing more.
   for (const Label l : {Label::kLavender, Label::kWeed}) {
@@ -302,10 +368,25 @@ TEST(Renderer, BakedLevelsArePlacedTintedAndLabelledLikeInstances) {
   EXPECT_LE(worst_colour, 2);  // the tint is baked in, not lost
 }
 
-TEST(Renderer, RejectsMeshesThatDoNotMatchTheModels) {
+TEST(Scene, RejectsMeshesThatDoNotMatchTheModels) {
   PlantScene scene;
   scene.meshes.pop_back();
-  EXPECT_THROW(Renderer(scene.field, scene.meshes), InputError);
+  Context context;
+  EXPECT_THROW(Scene(context, scene.field, scene.meshes), InputError);
+}
+
+TEST(Scene, RejectsParametersThatBreakTheirRules) {
+  // Built in code, not read from a file: the same rules hold (params.h).
+  const PlantScene scene;
+  RenderParams params;
+  params.lod_far_m = 2;
+  Context context;
+  try {
+    Scene(context, scene.field, scene.meshes, params);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lod_far_m: must be >= lod_coarse_m (3), got 2"), std::string::npos) << e.what();
+  }
 }
 
 TEST(EglContext, ParsesTheDeviceChoice) {

@@ -1,5 +1,6 @@
 // Small scenes built in memory for the render tests: a flat field and boxes
-// as plant models, so expected pixels and depths can be worked out by hand.
+// as plant models, so expected pixels and depths can be worked out by hand;
+// and a Rig, one scene with its own Context and View.
 #pragma once
 
 #include <memory>
@@ -69,5 +70,14 @@ inline field::Instance instance(field::InstanceKind kind, int model, Eigen::Vect
   in.scale = scale;
   return in;
 }
+
+// A Context, a Scene on it and a View of it: for tests that draw one scene.
+struct Rig {
+  Context context;
+  Scene scene;
+  View view;
+  explicit Rig(const field::Field& field, const mesh::ModelMeshes& meshes = {}, const RenderParams& params = {})
+      : scene(context, field, meshes, params), view(scene) {}
+};
 
 }  // namespace lavender::render::testing

@@ -7,10 +7,12 @@
 // platform. The environment variable LAVENDER_EGL_DEVICE forces the choice:
 // `auto` (the default), `hardware`, `software` or `surfaceless`.
 //
+// The renderer's Context (context.h) holds one; nothing else makes them.
+//
 // Threading: one GL context per thread. A context is current on at most one
 // thread at a time; for parallel runs give each thread its own context (and
-// its own Renderer). Only OpenGL 3.3 core features are used, so softpipe and
-// older drivers work too.
+// its own render::Context). Only OpenGL 3.3 core features are used, so
+// softpipe and older drivers work too.
 #pragma once
 
 #include <memory>

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "lavender/perception/segmenter.h"
-#include "lavender/render/renderer.h"
+#include "lavender/render/view.h"
 #include "lavender/sim/result.h"
 #include "lavender/sim/scenario.h"
 #include "lavender/sim/world.h"
@@ -40,7 +40,7 @@ RunResult named_result(const RunPlan& plan);
 // Called about once per simulated second with the simulated time so far.
 using ProgressFn = std::function<void(double sim_seconds)>;
 
-RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& renderer,
+RunResult simulate(const World& world, const RunPlan& plan, render::View& view,
                    perception::Segmenter& segmenter, const ProgressFn& progress = {});
 
 }  // namespace lavender::sim
