@@ -32,7 +32,9 @@ bool box_visible(const Frustum& planes, const Eigen::AlignedBox3d& box) {
   return true;
 }
 
-double lod_scale(const CameraParams& camera) { return std::max(1.0, intrinsics(camera).fx / intrinsics(CameraParams{}).fx); }
+double lod_scale(const CameraParams& camera) {
+  return std::max(1.0, intrinsics(camera).fx / intrinsics(CameraParams{}).fx);
+}
 
 LevelStarts level_starts(const RenderParams& params, double lod_scale) {
   return {params.lod_medium_m * lod_scale, params.lod_coarse_m * lod_scale, params.lod_far_m * lod_scale,

@@ -103,8 +103,8 @@ LightTerms light_terms(const Lighting& lighting) {
   return t;
 }
 
-ShadowPlacement place_shadow_map(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward_axis, const Eigen::Vector3d& sun,
-                                 double extent_m) {
+ShadowPlacement place_shadow_map(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward_axis,
+                                 const Eigen::Vector3d& sun, double extent_m) {
   Eigen::Vector3d forward(forward_axis.x(), forward_axis.y(), 0);
   forward = forward.norm() > 1e-6 ? forward.normalized() : Eigen::Vector3d::UnitX();
   const double half = extent_m / 2;

@@ -35,7 +35,8 @@ std::int64_t draw_instanced(const SceneGpu& s, GLuint instance_vbo, const Instan
 
 std::int64_t draw_ranges(GLuint vao, const std::vector<int>& counts, const std::vector<const void*>& offsets) {
   glBindVertexArray(vao);
-  glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(), static_cast<GLsizei>(counts.size()));
+  glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                      static_cast<GLsizei>(counts.size()));
   std::int64_t indices = 0;
   for (int c : counts) indices += c;
   return indices / 3;

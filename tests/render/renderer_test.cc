@@ -214,8 +214,11 @@ TEST(Renderer, FramesDoNotDependOnWhatTheContextDrewBefore) {
   PlantScene a;
   field::Field b_field = flat_field(-10, 30, -8, 8, 0.2);
   mesh::ModelMeshes b_meshes;
-  const int bush = add_model(b_field, b_meshes, field::InstanceKind::kLavender, {box_mesh(0.3, 0.3, 0.6), nullptr, nullptr});
-  for (double x = 1; x < 25; x += 0.8) b_field.plants.push_back(instance(field::InstanceKind::kLavender, bush, {x, 0.7, 0}));
+  const int bush =
+      add_model(b_field, b_meshes, field::InstanceKind::kLavender, {box_mesh(0.3, 0.3, 0.6), nullptr, nullptr});
+  for (double x = 1; x < 25; x += 0.8) {
+    b_field.plants.push_back(instance(field::InstanceKind::kLavender, bush, {x, 0.7, 0}));
+  }
   RenderParams b_params;
   b_params.shadow_map_px = 256;
   CameraParams camera;
