@@ -1,3 +1,5 @@
+// A model's levels loaded from their files (model_meshes.h).
+// Threading: reentrant.
 #include "lavender/mesh/model_meshes.h"
 
 namespace lavender::mesh {

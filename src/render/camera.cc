@@ -1,3 +1,5 @@
+// The camera model (camera.h): intrinsics, the mount, base poses.
+// Threading: pure functions.
 #include "lavender/render/camera.h"
 
 #include <cmath>

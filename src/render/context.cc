@@ -1,3 +1,5 @@
+// Context (context.h): the EGL context and the programs it compiles.
+// Threading: as context.h says.
 #include "lavender/render/context.h"
 
 #include "gl_objects.h"

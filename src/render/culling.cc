@@ -1,3 +1,5 @@
+// Frustum culling and the choice of levels (culling.h). No GL.
+// Threading: pure functions; the scratch arguments are the caller's.
 #include "culling.h"
 
 #include <algorithm>

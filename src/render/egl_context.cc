@@ -1,4 +1,6 @@
-// epoxy's headers must come before EGL's own (FINDINGS.md).
+// EglContext (egl_context.h): the device choice, the display and one
+// OpenGL 3.3 core context. Threading: as egl_context.h says.
+// epoxy's headers must come before EGL's own: it resolves their entry points.
 #include <epoxy/gl.h>
 #include <epoxy/egl.h>
 
@@ -122,7 +124,7 @@ std::string try_create(const Candidate& c, EGLDisplay& display, EGLContext& cont
     return "no EGL_KHR_surfaceless_context";
   }
   // EGL_SURFACE_TYPE defaults to window, for which a headless display has no
-  // config (FINDINGS.md); we never draw to the surface anyway.
+  // config; we never draw to the surface anyway.
   const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                    EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
   EGLConfig config = nullptr;

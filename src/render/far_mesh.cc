@@ -3,6 +3,7 @@
 // the same pixels (llvmpipe's cost is per triangle, whatever its size); the
 // lathe's silhouette is the plant's, give or take a pixel: 5 segments there,
 // 3 past 14 m (under 7 pixels), where a row start sees a thousand plants.
+// The lathes and the back-face test (far_mesh.h). Threading: pure functions.
 #include "far_mesh.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // load_model_meshes (scene.h): a field's models' meshes, from the paths the
-// generator resolved. No GL.
+// generator resolved. No GL. Threading: reentrant.
 #include "lavender/render/scene.h"
 
 namespace lavender::render {

@@ -1,3 +1,4 @@
+// The GL helpers (gl.h). Threading: the caller's context must be current.
 #include "gl.h"
 
 #include <stdexcept>

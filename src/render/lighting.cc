@@ -1,5 +1,5 @@
 // The lighting schedule (lighting.h) and the terms the shaders take from it
-// (light_terms.h).
+// (light_terms.h). Threading: pure functions.
 #include "lavender/render/lighting.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Sensor noise on a rendered frame (noise.h). Threading: reentrant.
 #include "lavender/render/noise.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Kept apart from camera.cc: it is the only part of the camera model that
-// needs the field library (Terrain::height_at).
+// needs the field library (Terrain::height_at). Threading: pure.
 #include <algorithm>
 #include <cmath>
 

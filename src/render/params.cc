@@ -1,3 +1,5 @@
+// RenderParams' rules that tie fields together (params.h).
+// Threading: pure.
 #include "lavender/render/params.h"
 
 namespace lavender::render {

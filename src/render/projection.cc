@@ -1,3 +1,5 @@
+// The projection matrices (projection.h). No GL.
+// Threading: pure functions.
 #include "projection.h"
 
 #include <cmath>

@@ -2,6 +2,7 @@
 // the readback of colour, labels and depth. What each pass draws is chosen
 // on the CPU (culling.h); lighting terms and the shadow map's placement come
 // from light_terms.h, the matrices from projection.h.
+// Threading: as view.h says (one thread at a time per Context).
 #include "gl_objects.h"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// Scene: the tables built on the CPU (scene_tables.h), uploaded once.
+// Scene (scene.h): the tables built on the CPU (scene_tables.h), uploaded
+// once. Threading: as scene.h says.
 #include "lavender/render/scene.h"
 
 #include "gl_objects.h"

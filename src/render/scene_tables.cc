@@ -1,3 +1,6 @@
+// A scene's tables, built on the CPU (scene_tables.h): meshes as vertex
+// lists, the far and distant lathes, placed instances, baked levels.
+// Threading: pure functions.
 #include "scene_tables.h"
 
 #include <algorithm>

@@ -1,4 +1,6 @@
-// GLSL 3.30 core sources of the renderer's three programs (private).
+// GLSL 3.30 core sources of the renderer's programs: the lit scene, depth and
+// labels only, the shadow map, and the sky (private to src/render/; compiled
+// by Context, context.cc). Threading: constants.
 #pragma once
 
 namespace lavender::render::shaders {

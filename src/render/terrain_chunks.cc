@@ -1,3 +1,5 @@
+// The terrain's chunks with their strides and skirts (terrain_chunks.h).
+// Threading: pure functions.
 #include "terrain_chunks.h"
 
 #include <algorithm>

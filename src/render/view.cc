@@ -1,5 +1,5 @@
 // View: its framebuffer, shadow map and instance buffer (the passes that
-// draw into them are in renderer.cc).
+// draw into them are in renderer.cc). Threading: as view.h says.
 #include "lavender/render/view.h"
 
 #include <stdexcept>

@@ -13,6 +13,8 @@
 // coordinates (x, y, z) projects to u + 0.5 = cx - fx * y / x,
 // v + 0.5 = cy - fy * z / x, and its depth (the D435's, along the optical
 // axis, not along the ray) is x.
+//
+// Threading: plain values and pure functions.
 #pragma once
 
 #include <vector>

@@ -1,5 +1,7 @@
 // One rendered RGB-D frame with exact labels, in the project's in-memory
-// image conventions (DESIGN.md §3, io/images.h): row 0 at the top.
+// image conventions (docs/conventions.md, io/images.h): row 0 at the top;
+// and what a frame cost to draw.
+// Threading: plain values.
 #pragma once
 
 #include <array>
@@ -15,8 +17,8 @@ struct RgbdFrame {
   cv::Mat label;    // CV_8U, a perception::Label per pixel (perception/labels.h), from geometry
 };
 
-// What one render call drew, for the budget (FINDINGS.md: cost follows
-// triangles on llvmpipe).
+// What one render call drew, for the budget: on llvmpipe the cost follows
+// the triangles drawn.
 struct RenderStats {
   std::int64_t triangles = 0;         // camera pass: terrain + plants + weeds
   std::int64_t terrain_triangles = 0; // the terrain's part of `triangles` (skirts included)

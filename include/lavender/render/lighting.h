@@ -3,6 +3,7 @@
 // sun into the diffuse sky. A schedule of keyframes changes it over a run
 // (the paper's real-world failures came from cloudy turning to full sun).
 // Keys are the config keys under `lighting.`.
+// Threading: plain values and pure functions.
 #pragma once
 
 #include <limits>

@@ -1,6 +1,7 @@
 // Sensor noise applied to a rendered frame, on the CPU, drawn from a
 // generator seeded by the frame seed (never the clock), so a noisy frame is
 // as reproducible as a clean one.
+// Threading: reentrant; each call makes its own generators.
 #pragma once
 
 #include <cstdint>
