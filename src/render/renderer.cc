@@ -70,6 +70,30 @@ std::int64_t draw_list(const SceneGpu& s, GLuint instance_vbo, const DrawList& l
   return triangles;
 }
 
+// The sun's depth into the shadow map, every caster at the coarse level.
+std::int64_t draw_shadow_pass(const Programs& p, const SceneGpu& s, const ViewGpu& g, int px,
+                              const Eigen::Matrix4f& light_view_proj, const DrawList& casters, int& draw_calls) {
+  glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_fbo);
+  glViewport(0, 0, px, px);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 2.0f);
+  glUseProgram(p.shadow);
+  glUniformMatrix4fv(p.s_view_proj, 1, GL_FALSE, light_view_proj.data());
+  const std::int64_t triangles =
+      draw_list(s, g.instance_vbo, casters, -1, /*cull=*/false, /*pipelined=*/false, draw_calls);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  return triangles;
+}
+
+// The terrain's visible ranges, labelled soil, with the bound program.
+void draw_terrain(const SceneGpu& s, const TerrainDraw& terrain, GLint label_uniform) {
+  glUniform1ui(label_uniform, static_cast<GLuint>(Label::kSoil));
+  identity_placement();
+  draw_ranges(s.terrain.vao, terrain.counts, terrain.offsets);
+}
+
 // The scene program's uniforms for a lit frame.
 void use_lit_program(const Programs& p, const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light_view_proj,
                      const LightTerms& light, const Eigen::Vector3d& eye, const CameraParams& camera, bool shadows,
@@ -213,17 +237,7 @@ RgbdFrame View::render(const Eigen::Isometry3d& world_from_camera, const CameraP
   glDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_TEST);
   if (draw_shadow_map) {
-    glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_fbo);
-    glViewport(0, 0, params.shadow_map_px, params.shadow_map_px);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.5f, 2.0f);
-    glUseProgram(p.shadow);
-    glUniformMatrix4fv(p.s_view_proj, 1, GL_FALSE, lvp.data());
-    stats_.shadow_triangles +=
-        draw_list(s, g.instance_vbo, shadow_draws, -1, /*cull=*/false, /*pipelined=*/false, stats_.draw_calls);
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    stats_.shadow_triangles += draw_shadow_pass(p, s, g, params.shadow_map_px, lvp, shadow_draws, stats_.draw_calls);
   }
 
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
@@ -270,9 +284,7 @@ RgbdFrame View::render(const Eigen::Isometry3d& world_from_camera, const CameraP
   stats_.terrain_triangles = g.terrain.triangles;
   stats_.triangles += stats_.terrain_triangles;
   if (!g.terrain.counts.empty()) {
-    glUniform1ui(label_uniform, static_cast<GLuint>(Label::kSoil));
-    identity_placement();
-    draw_ranges(s.terrain.vao, g.terrain.counts, g.terrain.offsets);
+    draw_terrain(s, g.terrain, label_uniform);
     ++stats_.draw_calls;
   }
 
