@@ -3,6 +3,7 @@
 #include "lavender/field/generator.h"
 #include "lavender/field/models.h"
 #include "lavender/field/spec.h"
+#include "lavender/render/renderer.h"
 
 namespace lavender::sim {
 

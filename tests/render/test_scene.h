@@ -1,11 +1,13 @@
 // Small scenes built in memory for the render tests: a flat field and boxes
-// as plant models, so expected pixels and depths can be worked out by hand.
+// as plant models, so expected pixels and depths can be worked out by hand;
+// and a Rig, one scene with its own Context and View.
 #pragma once
 
 #include <memory>
 
 #include "lavender/field/field.h"
 #include "lavender/mesh/mesh.h"
+#include "lavender/mesh/model_meshes.h"
 #include "lavender/render/renderer.h"
 
 namespace lavender::render::testing {
@@ -48,7 +50,7 @@ inline field::Field flat_field(double x0 = -5, double x1 = 45, double y0 = -20, 
 }
 
 // Adds a model whose three levels are the given meshes; returns its index.
-inline int add_model(field::Field& f, ModelMeshes& meshes, field::InstanceKind kind,
+inline int add_model(field::Field& f, mesh::ModelMeshes& meshes, field::InstanceKind kind,
                      std::array<std::shared_ptr<const mesh::Mesh>, 3> lods) {
   field::Model m;
   m.name = "model_" + std::to_string(f.models.size());
@@ -68,5 +70,14 @@ inline field::Instance instance(field::InstanceKind kind, int model, Eigen::Vect
   in.scale = scale;
   return in;
 }
+
+// A Context, a Scene on it and a View of it: for tests that draw one scene.
+struct Rig {
+  Context context;
+  Scene scene;
+  View view;
+  explicit Rig(const field::Field& field, const mesh::ModelMeshes& meshes = {}, const RenderParams& params = {})
+      : scene(context, field, meshes, params), view(scene) {}
+};
 
 }  // namespace lavender::render::testing

@@ -1,6 +1,9 @@
-// The per-pixel classes of a scene: what the renderer writes as exact labels
-// (from geometry, not estimated from colour), what the oracle segmenter reads,
-// and what label images on disk hold (8-bit PNG).
+// Per-pixel class labels: what the renderer writes for each pixel (exact,
+// from geometry, not estimated from colour), what the oracle segmenter reads,
+// and what label PNGs store (8-bit). A plain enum with no dependencies, so
+// that the renderer (which writes them) and perception (which reads them)
+// share it without either depending on the other's heavy parts.
+// Threading: constants only.
 #pragma once
 
 #include <cstdint>

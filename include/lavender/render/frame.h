@@ -1,5 +1,7 @@
 // One rendered RGB-D frame with exact labels, in the project's in-memory
-// image conventions (docs/conventions.md#images, io/images.h): row 0 at the top.
+// image conventions (docs/conventions.md, io/images.h): row 0 at the top;
+// and what a frame cost to draw.
+// Threading: plain values.
 #pragma once
 
 #include <array>
@@ -12,11 +14,11 @@ namespace lavender::render {
 struct RgbdFrame {
   cv::Mat rgb;      // CV_8UC3, RGB order
   cv::Mat depth_m;  // CV_32F, metres along the optical axis; 0 = no reading (sky, out of range, hole)
-  cv::Mat label;    // CV_8U, a perception::Label per pixel, from geometry
+  cv::Mat label;    // CV_8U, a perception::Label per pixel (perception/labels.h), from geometry
 };
 
 // What one render call drew, for the budget: on llvmpipe the cost follows
-// the triangles drawn (its triangle set-up is single-threaded), not pixels.
+// the triangles drawn.
 struct RenderStats {
   std::int64_t triangles = 0;         // camera pass: terrain + plants + weeds
   std::int64_t terrain_triangles = 0; // the terrain's part of `triangles` (skirts included)
