@@ -4,7 +4,7 @@ find_package(Bullet REQUIRED)
 find_package(urdfdom REQUIRED)
 
 lavender_module(physics
-  SOURCES urdf_model.cc skid_steer.cc world.cc
+  SOURCES urdf_model.cc skid_steer.cc canopy_grid.cc static_scene.cc world.cc
   DEPS lavender_config lavender_geometry Eigen3::Eigen
   PRIVATE_DEPS urdfdom::urdfdom_model ${BULLET_LIBRARIES})
 target_include_directories(lavender_physics SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})

@@ -1,12 +1,15 @@
-// The per-run physics: a Bullet world holding the field's terrain, the plants'
-// woody cores and one robot built from its URDF model, stepped at a fixed rate.
+// The per-run physics: a Bullet world holding a field's static scene (its
+// terrain and the plants' woody cores, static_scene.h) and one robot built
+// from its URDF model, stepped at a fixed rate.
 //
-// Immutable inputs (the Field, the RobotModel) are shared by reference and
-// must outlive the world; everything mutable (Bullet bodies, contacts, the
-// rate-limited command, the tick) belongs to one PhysicsWorld, one per run.
-// Stepping is single-threaded and deterministic: the same inputs and commands
-// give bit-identical states. A PhysicsWorld is not thread-safe; different
-// worlds may step on different threads.
+// Immutable inputs are shared: the StaticScene by shared_ptr, the RobotModel
+// by reference (it must outlive the world). Everything mutable (the Bullet
+// world and its objects, the robot's bodies, contacts, the rate-limited
+// command, the tick) belongs to one PhysicsWorld, one per run. Stepping is
+// single-threaded and deterministic: the same inputs and commands give
+// bit-identical states, whether the scene is fresh or already used by other
+// worlds. A PhysicsWorld is not thread-safe; different worlds, on the same
+// scene or not, may step on different threads.
 //
 // Each tick reads: set_command(...) -> step() -> robot_state(), events().
 //
@@ -21,8 +24,7 @@
 //   over every triangle under a wheel cost ~4x the whole step).
 // - A canopy (plant or weed, canopy_radius_m) is not in Bullet at all: a brush
 //   is counted when the circle starts to overlap the robot's footprint (the
-//   planar bounds of its collision shapes). This 2-D test costs a grid lookup
-//   a tick where ~2,000 ghost objects would cost broadphase pairs.
+//   planar bounds of its collision shapes), canopy_grid.h's 2-D test.
 #pragma once
 
 #include <cstdint>
@@ -34,8 +36,10 @@
 
 #include "lavender/field/field.h"
 #include "lavender/geometry/pose.h"
+#include "lavender/physics/canopy_grid.h"
 #include "lavender/physics/params.h"
 #include "lavender/physics/skid_steer.h"
+#include "lavender/physics/static_scene.h"
 #include "lavender/physics/urdf_model.h"
 
 namespace lavender::physics {
@@ -67,7 +71,12 @@ struct StepEvents {
 
 class PhysicsWorld {
  public:
-  // Throws InputError when the field's terrain or the params cannot be used.
+  // The robot on a scene built once for its field (static_scene.h). Throws
+  // InputError when the robot model cannot be simulated.
+  PhysicsWorld(std::shared_ptr<const StaticScene> scene, const RobotModel& robot, const PhysicsParams& physics,
+               const RobotParams& robot_params);
+  // The same on a scene of its own. Throws InputError when the field's
+  // terrain or the robot model cannot be used.
   PhysicsWorld(const field::Field& field, const RobotModel& robot, const PhysicsParams& physics,
                const RobotParams& robot_params);
   ~PhysicsWorld();
@@ -85,7 +94,7 @@ class PhysicsWorld {
 
   const RobotState& robot_state() const { return state_; }
   const StepEvents& events() const { return events_; }
-  std::int64_t total_brushes() const { return total_brushes_; }
+  std::int64_t total_brushes() const { return brushes_.total(); }
   double dt_s() const { return dt_; }
   // World pose of any robot link (e.g. the camera), from the current state.
   Eigen::Isometry3d world_from_link(int link) const;
@@ -93,9 +102,10 @@ class PhysicsWorld {
  private:
   struct Bullet;  // Bullet objects, kept out of this header
   void update_state();
-  void update_brushes();
+  // `count` false: a new start, whatever overlaps now is no brush.
+  void update_brushes(bool count);
 
-  const field::Field& field_;
+  std::shared_ptr<const StaticScene> scene_;  // before bullet_: its objects use the scene's shapes
   const RobotModel& robot_;
   PhysicsParams physics_;
   RobotParams robot_params_;
@@ -104,8 +114,8 @@ class PhysicsWorld {
   DriveCommand target_;
   RobotState state_;
   StepEvents events_;
-  std::vector<std::int32_t> touching_;  // canopy ids overlapping now, sorted
-  std::int64_t total_brushes_ = 0;
+  Eigen::AlignedBox2d footprint_;  // the robot's collision bounds on the ground, base frame
+  BrushCounter brushes_;
 };
 
 }  // namespace lavender::physics
