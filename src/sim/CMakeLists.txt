@@ -8,6 +8,8 @@ lavender_module(sim
     metrics.cc
     scenario.cc
     world.cc
+    monitors.cc
+    latency_queue.cc
     run.cc
     plan.cc
     batch.cc

@@ -1,14 +1,11 @@
 #include "lavender/sim/run.h"
 
-#include <chrono>
 #include <cmath>
-#include <deque>
 #include <numbers>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
-#include "lavender/control/controller.h"
-#include "lavender/physics/world.h"
 #include "lavender/sim/metrics.h"
 
 namespace lavender::sim {
@@ -46,26 +43,18 @@ geometry::Pose2 start_pose(const geometry::Polyline2& centerline, const StartPar
   return {xy.x(), xy.y(), geometry::wrap_angle(std::atan2(t.y(), t.x()) + heading)};
 }
 
-// The monitors that end a run early (STYLE.md 5, 12).
-struct Monitors {
-  const MonitorParams& p;
-  std::deque<std::pair<double, double>> progress;  // (t, s) over the stuck window
-  double no_gap_since_s = -1;
+std::int64_t ticks_of(double seconds, const physics::PhysicsParams& physics) {
+  return static_cast<std::int64_t>(std::llround(seconds * physics.rate_hz));
+}
 
-  bool stuck(double t, double s) {
-    progress.emplace_back(t, s);
-    while (progress.size() > 1 && progress.front().first < t - p.stuck_window_s) progress.pop_front();
-    return t >= p.stuck_window_s && s - progress.front().second < p.stuck_progress_m;
+// Checks that `stage` is the one due and makes `then` due next.
+void enter(RunState& run, Stage stage, Stage then) {
+  if (run.next != stage) {
+    throw std::logic_error(std::string("run stage ") + stage_name(stage) + " called while " + stage_name(run.next) +
+                           " is due");
   }
-  bool row_lost(double t, bool has_gap) {
-    if (has_gap) {
-      no_gap_since_s = -1;
-      return false;
-    }
-    if (no_gap_since_s < 0) no_gap_since_s = t;
-    return t - no_gap_since_s >= p.row_lost_s;
-  }
-};
+  run.next = then;
+}
 
 }  // namespace
 
@@ -80,165 +69,189 @@ RunResult named_result(const RunPlan& plan) {
   return r;
 }
 
-RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& renderer,
-                   perception::Segmenter& segmenter, const ProgressFn& progress) {
+const char* stage_name(Stage stage) {
+  switch (stage) {
+    case Stage::kSense: return "sense";
+    case Stage::kPerceive: return "perceive";
+    case Stage::kDecide: return "decide";
+    case Stage::kActuate: return "actuate";
+    case Stage::kRecord: return "record";
+    case Stage::kMonitor: return "monitor";
+    case Stage::kEnded: return "none (the run has ended)";
+  }
+  return "?";
+}
+
+RunState start_run(const World& world, const RunPlan& plan) {
   const auto wall0 = Clock::now();
   const ScenarioParams& p = plan.params;
-  RunResult r = named_result(plan);
-
   const field::Corridor& corridor = world.field.corridors.at(static_cast<std::size_t>(plan.corridor));
   const double row_length = corridor.centerline.length();
   Rng rng(plan.seed);
   Rng start_rng = rng.stream("start");
-  Rng camera_rng = rng.stream("camera");
 
-  physics::PhysicsWorld physics(world.field, world.robot, p.physics, p.robot);
-  control::RowController controller(p.controller);
-  const auto ticks_per_frame = static_cast<std::int64_t>(std::llround(p.physics.rate_hz / p.loop.camera_rate_hz));
-  const auto latency_ticks = static_cast<std::int64_t>(std::llround(p.loop.latency_s * p.physics.rate_hz));
-  const auto limit_ticks = static_cast<std::int64_t>(std::llround(p.monitors.time_limit_s * p.physics.rate_hz));
-  const double dt = physics.dt_s();
+  RunState run{
+      .params = p,
+      .corridor = plan.corridor,
+      .row_length_m = row_length,
+      .ticks_per_frame = static_cast<std::int64_t>(std::llround(p.physics.rate_hz / p.loop.camera_rate_hz)),
+      // The oracle reads labels and the controller depth: nothing reads
+      // colour, so the renderer skips shading, shadows and the colour readback.
+      .outputs = p.perception.segmenter == "oracle" ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll,
+      .physics = std::make_unique<physics::PhysicsWorld>(
+          world.physics_scene ? world.physics_scene : physics::StaticScene::build(world.field), world.robot,
+          p.physics, p.robot),
+      .controller = control::RowController(p.controller),
+      .camera_rng = rng.stream("camera"),
+      .monitors = Monitors(p.monitors, row_length, ticks_of(p.monitors.time_limit_s, p.physics)),
+      .commands = LatencyQueue(ticks_of(p.loop.latency_s, p.physics)),
+      .result = named_result(plan),
+      .wall_start = wall0,
+  };
 
   const geometry::Pose2 start = start_pose(corridor.centerline, p.start, start_rng);
-  physics.set_robot_pose(start);
+  run.physics->set_robot_pose(start);
   // Let the robot settle on its wheels before the clock starts.
-  for (int k = 0; k < static_cast<int>(0.25 * p.physics.rate_hz); ++k) physics.step();
-  r.events.push_back({0.0, "start", {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}, {"corridor", plan.corridor}}});
-  r.timing.setup_s = seconds_since(wall0);
+  for (int k = 0; k < static_cast<int>(0.25 * p.physics.rate_hz); ++k) run.physics->step();
+  run.result.events.push_back(
+      {0.0, "start", {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}, {"corridor", plan.corridor}}});
+  run.result.timing.setup_s = seconds_since(wall0);
+  return run;
+}
 
-  // The oracle reads labels and the controller depth: nothing reads colour,
-  // so the renderer skips shading, shadows and the colour readback.
-  const render::RenderOutputs outputs =
-      p.perception.segmenter == "oracle" ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll;
-  Monitors monitors{p.monitors, {}, -1};
-  std::deque<std::pair<std::int64_t, physics::DriveCommand>> pending;  // (tick it takes effect, command)
-  physics::DriveCommand in_force;
-  control::Decision last;
-  Outcome outcome = Outcome::kTimeout;
-  std::string detail;
+void sense(RunState& run, render::Renderer& renderer) {
+  enter(run, Stage::kSense, Stage::kPerceive);
+  run.camera_tick = run.tick % run.ticks_per_frame == 0;
+  if (!run.camera_tick) return;
+  Stopwatch w(run.result.timing.render_s);
+  run.frame = renderer.render_from_base(run.physics->robot_state().world_from_base, run.params.camera,
+                                        run.params.lighting.at(run.t_s()), run.camera_rng.next_u64(), run.outputs);
+}
+
+void perceive(RunState& run, perception::Segmenter& segmenter) {
+  enter(run, Stage::kPerceive, Stage::kDecide);
+  if (!run.camera_tick) return;
+  Stopwatch w(run.result.timing.segment_s);
+  const perception::Frame in{run.frame.rgb, run.frame.depth_m, run.frame.label, {}};
+  run.mask = resized_nearest(segmenter.segment(in), run.params.perception.width, run.params.perception.height);
+}
+
+void decide(RunState& run) {
+  enter(run, Stage::kDecide, Stage::kActuate);
+  if (!run.camera_tick) return;
+  {
+    Stopwatch w(run.result.timing.control_s);
+    run.decision = run.controller.step(
+        run.mask, resized_nearest(run.frame.depth_m, run.params.perception.width, run.params.perception.height));
+  }
+  ++run.result.timing.frames;
+  run.commands.push(run.tick, physics::DriveCommand{run.decision.command.v, run.decision.command.omega});
+}
+
+void actuate(RunState& run) {
+  enter(run, Stage::kActuate, Stage::kRecord);
+  if (const auto due = run.commands.take_due(run.tick)) {
+    run.in_force = *due;
+    run.physics->set_command(run.in_force);
+  }
+  {
+    Stopwatch w(run.result.timing.physics_s);
+    run.physics->step();
+  }
+  ++run.result.timing.ticks;
+  ++run.tick;
+}
+
+void record(const World& world, RunState& run) {
+  enter(run, Stage::kRecord, Stage::kMonitor);
+  const physics::RobotState& state = run.physics->robot_state();
+  Sample s;
+  s.tick = run.tick;
+  s.t_s = run.t_s();
+  s.position = state.world_from_base.translation();
+  s.orientation = Eigen::Quaterniond(state.world_from_base.rotation());
+  s.pose = state.pose;
+  s.v_cmd = run.in_force.v_mps;
+  s.omega_cmd = run.in_force.omega_radps;
+  s.v_meas = state.velocity_in_base.x();
+  s.omega_meas = state.yaw_rate_radps;
+  const geometry::Projection where = locate(world.field.corridors.at(static_cast<std::size_t>(run.corridor)).centerline,
+                                            {state.pose.x, state.pose.y});
+  s.s_m = where.s;
+  s.lateral_m = where.lateral;
+  if (run.decision.cluster) {
+    s.cluster_first = run.decision.cluster->first;
+    s.cluster_last = run.decision.cluster->last;
+    s.d_px = *run.decision.d_px;
+  }
+  s.end_of_row = run.decision.end_of_row;
+  run.result.trajectory.push_back(s);
+
+  const physics::StepEvents& ev = run.physics->events();
+  if (ev.new_brushes > 0) run.result.events.push_back({s.t_s, "brush", {{"count", ev.new_brushes}, {"s_m", s.s_m}}});
+}
+
+void monitor(RunState& run) {
+  enter(run, Stage::kMonitor, Stage::kSense);
+  const Sample& s = run.result.trajectory.back();
+  const physics::StepEvents& ev = run.physics->events();
+  run.verdict = run.monitors.check({.tick = run.tick,
+                                    .t_s = s.t_s,
+                                    .s_m = s.s_m,
+                                    .lateral_m = s.lateral_m,
+                                    .finite = run.physics->robot_state().finite,
+                                    .collided = !ev.collisions.empty(),
+                                    .decided = run.camera_tick,
+                                    .end_of_row = run.decision.end_of_row,
+                                    .row_seen = run.decision.cluster.has_value()});
+  if (!run.verdict) return;
+  run.next = Stage::kEnded;
+  if (run.verdict->check == Check::kCollision) {
+    const auto& c = ev.collisions.front();
+    run.result.events.push_back({s.t_s, "collision", {{"kind", c.kind == field::InstanceKind::kLavender ? "lavender" : "weed"},
+                                                      {"index", c.index}, {"x", c.point.x()}, {"y", c.point.y()}}});
+  } else if (run.verdict->check == Check::kEndOfRow) {
+    run.result.events.push_back(
+        {s.t_s, "end_of_row", {{"s_m", s.s_m}, {"distance_to_end_m", run.verdict->distance_to_end_m}}});
+  }
+}
+
+bool step(const World& world, RunState& run, render::Renderer& renderer, perception::Segmenter& segmenter) {
+  sense(run, renderer);
+  perceive(run, segmenter);
+  decide(run);
+  actuate(run);
+  record(world, run);
+  monitor(run);
+  return !run.ended();
+}
+
+RunResult finish(RunState&& run) {
+  if (!run.verdict) throw std::logic_error("finish: the run has not ended");
+  RunResult r = std::move(run.result);
+  r.outcome = run.verdict->outcome;
+  r.success = r.outcome == Outcome::kSuccess;
+  r.reason = outcome_name(r.outcome);
+  r.sim_seconds = r.trajectory.empty() ? 0.0 : r.trajectory.back().t_s;
+  compute_rmse(r.trajectory, run.row_length_m, run.params.loop.rmse_spacing_m, r.metrics);
+  r.metrics.path_m = path_length_in_row(r.trajectory, run.row_length_m);
+  r.metrics.brushes = static_cast<int>(run.physics->total_brushes());
+  r.events.push_back({r.sim_seconds, "termination", {{"reason", r.reason}, {"detail", run.verdict->detail}}});
+  r.wall_seconds = seconds_since(run.wall_start);
+  return r;
+}
+
+RunResult simulate(const World& world, const RunPlan& plan, render::Renderer& renderer,
+                   perception::Segmenter& segmenter, const ProgressFn& progress) {
+  RunState run = start_run(world, plan);
   double next_progress_s = 1.0;
-
-  for (std::int64_t tick = 0;; ++tick) {
-    const double t = static_cast<double>(tick) * dt;
-    if (tick % ticks_per_frame == 0) {
-      const physics::RobotState& state = physics.robot_state();
-      render::RgbdFrame frame;
-      {
-        Stopwatch w(r.timing.render_s);
-        frame = renderer.render_from_base(state.world_from_base, p.camera, p.lighting.at(t), camera_rng.next_u64(),
-                                          outputs);
-      }
-      cv::Mat mask;
-      const int pw = p.perception.width, ph = p.perception.height;
-      {
-        Stopwatch w(r.timing.segment_s);
-        perception::Frame in{frame.rgb, frame.depth_m, frame.label, {}};
-        mask = resized_nearest(segmenter.segment(in), pw, ph);
-      }
-      {
-        Stopwatch w(r.timing.control_s);
-        last = controller.step(mask, resized_nearest(frame.depth_m, pw, ph));
-      }
-      ++r.timing.frames;
-      pending.emplace_back(tick + latency_ticks, physics::DriveCommand{last.command.v, last.command.omega});
-    }
-    while (!pending.empty() && pending.front().first <= tick) {
-      in_force = pending.front().second;
-      pending.pop_front();
-      physics.set_command(in_force);
-    }
-    {
-      Stopwatch w(r.timing.physics_s);
-      physics.step();
-    }
-    ++r.timing.ticks;
-
-    const physics::RobotState& state = physics.robot_state();
-    const double now = static_cast<double>(tick + 1) * dt;
-    Sample s;
-    s.tick = tick + 1;
-    s.t_s = now;
-    s.position = state.world_from_base.translation();
-    s.orientation = Eigen::Quaterniond(state.world_from_base.rotation());
-    s.pose = state.pose;
-    s.v_cmd = in_force.v_mps;
-    s.omega_cmd = in_force.omega_radps;
-    s.v_meas = state.velocity_in_base.x();
-    s.omega_meas = state.yaw_rate_radps;
-    const geometry::Projection where = locate(corridor.centerline, {state.pose.x, state.pose.y});
-    s.s_m = where.s;
-    s.lateral_m = where.lateral;
-    if (last.cluster) {
-      s.cluster_first = last.cluster->first;
-      s.cluster_last = last.cluster->last;
-      s.d_px = *last.d_px;
-    }
-    s.end_of_row = last.end_of_row;
-    r.trajectory.push_back(s);
-
-    const physics::StepEvents& ev = physics.events();
-    if (ev.new_brushes > 0) r.events.push_back({now, "brush", {{"count", ev.new_brushes}, {"s_m", s.s_m}}});
-
-    // Monitors, in order of precedence.
-    if (!state.finite || !std::isfinite(s.s_m)) {
-      outcome = Outcome::kDiverged;
-      detail = "non-finite physics state";
-      break;
-    }
-    if (!ev.collisions.empty()) {
-      const auto& c = ev.collisions.front();
-      r.events.push_back({now, "collision", {{"kind", c.kind == field::InstanceKind::kLavender ? "lavender" : "weed"},
-                                             {"index", c.index}, {"x", c.point.x()}, {"y", c.point.y()}}});
-      outcome = Outcome::kCollision;
-      break;
-    }
-    if (s.s_m >= row_length) {
-      outcome = Outcome::kSuccess;
-      detail = "passed the row's end";
-      break;
-    }
-    if (std::abs(s.lateral_m) > p.monitors.max_lateral_m) {
-      outcome = Outcome::kDiverged;
-      detail = "left the corridor";
-      break;
-    }
-    if (tick % ticks_per_frame == 0) {
-      if (last.end_of_row) {
-        const double to_end = row_length - s.s_m;
-        r.events.push_back({now, "end_of_row", {{"s_m", s.s_m}, {"distance_to_end_m", to_end}}});
-        outcome = to_end <= p.monitors.end_of_row_distance_m ? Outcome::kSuccess : Outcome::kEarlyEndOfRow;
-        detail = "end of row reported " + std::to_string(to_end) + " m before the row's end";
-        break;
-      }
-      if (monitors.row_lost(now, last.cluster.has_value())) {
-        outcome = Outcome::kRowLost;
-        break;
-      }
-    }
-    if (monitors.stuck(now, s.s_m)) {
-      outcome = Outcome::kStuck;
-      break;
-    }
-    if (tick + 1 >= limit_ticks) {
-      outcome = Outcome::kTimeout;
-      break;
-    }
-    if (progress && now >= next_progress_s) {
-      progress(now);
+  while (step(world, run, renderer, segmenter)) {
+    if (progress && run.t_s() >= next_progress_s) {
+      progress(run.t_s());
       next_progress_s += 1.0;
     }
   }
-
-  r.outcome = outcome;
-  r.success = outcome == Outcome::kSuccess;
-  r.reason = outcome_name(outcome);
-  r.sim_seconds = r.trajectory.empty() ? 0.0 : r.trajectory.back().t_s;
-  compute_rmse(r.trajectory, row_length, p.loop.rmse_spacing_m, r.metrics);
-  r.metrics.path_m = path_length_in_row(r.trajectory, row_length);
-  r.metrics.brushes = static_cast<int>(physics.total_brushes());
-  r.events.push_back({r.sim_seconds, "termination", {{"reason", r.reason}, {"detail", detail}}});
-  r.wall_seconds = seconds_since(wall0);
-  return r;
+  return finish(std::move(run));
 }
 
 }  // namespace lavender::sim

@@ -58,6 +58,7 @@ std::shared_ptr<const World> load_world(const WorldRef& world, const physics::Ro
   auto w = std::make_shared<World>();
   w->field = make_field(world, run_seed);
   w->robot = physics::load_urdf(resolve(robot.urdf));
+  w->physics_scene = physics::StaticScene::build(w->field);
   if (with_meshes) w->meshes = render::load_model_meshes(w->field);
   return w;
 }

@@ -7,3 +7,6 @@ lavender_test(loop_test SOURCES loop_test.cc DEPS lavender_testing nlohmann_json
 lavender_test(plan_test SOURCES plan_test.cc DEPS lavender_sim lavender_testing GTest::gmock)
 lavender_test(batch_test SOURCES batch_test.cc DEPS lavender_sim lavender_testing GTest::gmock)
 lavender_test(mount_test SOURCES mount_test.cc DEPS lavender_physics lavender_render)
+lavender_test(monitors_test SOURCES monitors_test.cc DEPS lavender_sim)
+lavender_test(latency_queue_test SOURCES latency_queue_test.cc DEPS lavender_sim)
+lavender_test(stages_test SOURCES stages_test.cc DEPS lavender_sim)

@@ -17,8 +17,8 @@
 // - A plant's woody core (a static cylinder of core_radius_m and height_m,
 //   grouped with its neighbours in one compound per 3 m x 1 m tile) is solid:
 //   a contact within 1 mm with any robot collision shape is a collision event
-//   (DESIGN.md: a run failure). Weeds have a core only when their Instance is
-//   `blocking`.
+//   (a run failure, docs/metrics.md). Weeds have a core only when their
+//   Instance is `blocking`.
 // - Wheels meet the terrain with a sphere of their radius at the axle and
 //   everything else with their URDF cylinder (cylinder-vs-heightfield GJK
 //   over every triangle under a wheel cost ~4x the whole step).

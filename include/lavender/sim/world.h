@@ -1,12 +1,14 @@
 // Everything a run reads and never changes: the generated field, the plant
-// meshes and the robot model. Built once, shared read-only by every run
-// that drives it (STYLE.md 1: the loaded world apart from per-run state).
+// meshes, the robot model and the field's static physics scene. Built once,
+// shared read-only by every run that drives it: the loaded world apart from
+// per-run state (docs/architecture.md).
 #pragma once
 
 #include <filesystem>
 #include <memory>
 
 #include "lavender/field/field.h"
+#include "lavender/physics/static_scene.h"
 #include "lavender/physics/urdf_model.h"
 #include "lavender/render/renderer.h"
 #include "lavender/sim/scenario.h"
@@ -17,6 +19,9 @@ struct World {
   field::Field field;
   render::ModelMeshes meshes;
   physics::RobotModel robot;
+  // Built by load_world. A World made by hand may leave it empty: each run
+  // then builds its own from the field.
+  std::shared_ptr<const physics::StaticScene> physics_scene;
 };
 
 // Paths in scenarios (world files, the URDF, assets) are relative to the
@@ -31,6 +36,7 @@ std::filesystem::path resolve(const std::string& path);
 field::Field make_field(const WorldRef& world, std::uint64_t run_seed);
 
 // Loads a whole world. `with_meshes` false skips the meshes (validation only).
+// Throws InputError.
 std::shared_ptr<const World> load_world(const WorldRef& world, const physics::RobotParams& robot,
                                         std::uint64_t run_seed, bool with_meshes = true);
 

@@ -1,0 +1,75 @@
+// The monitors that end a run early with a reason (docs/metrics.md lists the
+// outcomes), as pure checks on what each tick measured: no physics, no
+// renderer, no clock. The closed loop (run.h) gives them one TickReading a
+// tick, after the physics step, and ends the run on the first Verdict.
+//
+// In order of precedence, the first that holds ends the run:
+//   1. diverged         the physics state or the arc length is not finite
+//   2. collision        the robot touches a woody core
+//   3. success          the base is at or past the row's end (s >= row length)
+//   4. diverged         more than max_lateral_m from the centerline
+//   5. end of row       (ticks with a decision) the decision reports the row's
+//                       end: success within end_of_row_distance_m of it, else
+//                       early end of row
+//   6. row lost         (ticks with a decision) no gap for row_lost_s or more,
+//                       counted from the first decision without one
+//   7. stuck            from stuck_window_s on: less than stuck_progress_m of
+//                       progress since the oldest reading at most
+//                       stuck_window_s old
+//   8. timeout          the tick that reaches time_limit_s
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "lavender/sim/result.h"
+#include "lavender/sim/scenario.h"
+
+namespace lavender::sim {
+
+// What one tick measured, after its physics step.
+struct TickReading {
+  std::int64_t tick = 0;   // ticks run so far, this one included
+  double t_s = 0;          // simulated time at the end of this tick
+  double s_m = 0;          // arc length along the corridor's centerline
+  double lateral_m = 0;    // signed distance from it
+  bool finite = true;      // the physics state is finite
+  bool collided = false;   // a woody core is in contact
+  bool decided = false;    // the controller decided this tick (a camera tick)
+  bool end_of_row = false; // the latest decision reports the row's end
+  bool row_seen = false;   // the latest decision found a gap
+};
+
+// Which check ended the run (the list above).
+enum class Check { kNonFinite, kCollision, kPassedRowEnd, kLeftCorridor, kEndOfRow, kRowLost, kStuck, kTimeLimit };
+
+struct Verdict {
+  Check check = Check::kTimeLimit;
+  Outcome outcome = Outcome::kTimeout;
+  std::string detail;              // for the termination event; may be empty
+  double distance_to_end_m = 0;    // kEndOfRow: row length - s
+};
+
+class Monitors {
+ public:
+  // `limit_ticks`: the tick count of params.time_limit_s at the physics rate.
+  Monitors(const MonitorParams& params, double row_length_m, std::int64_t limit_ticks);
+
+  // Readings come one a tick, in order. nullopt: the run goes on.
+  std::optional<Verdict> check(const TickReading& reading);
+
+ private:
+  bool stuck(double t_s, double s_m);
+  bool row_lost(double t_s, bool row_seen);
+
+  MonitorParams params_;
+  double row_length_m_ = 0;
+  std::int64_t limit_ticks_ = 0;
+  std::deque<std::pair<double, double>> progress_;  // (t, s) over the stuck window
+  double no_gap_since_s_ = -1;                      // -1: the latest decision had a gap
+};
+
+}  // namespace lavender::sim

@@ -1,0 +1,123 @@
+// The closed loop as stages: a caller that calls them one by one, and reads
+// the state between them, drives the same run as simulate().
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "lavender/perception/label_segmenters.h"
+#include "lavender/sim/plan.h"
+#include "lavender/sim/run.h"
+
+namespace lavender::sim {
+namespace {
+
+const std::string kRoot = LAVENDER_SOURCE_DIR;
+
+// The smoke scenario's run, one simulated second of it: 240 ticks, 15 frames.
+struct Fixture {
+  RunPlan plan = make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=1"}).variants.at(0).runs.at(0);
+  std::shared_ptr<const World> world = load_world(plan.params.world, plan.params.robot, plan.seed);
+  render::Renderer renderer{world->field, world->meshes, plan.params.render};
+  std::unique_ptr<perception::Segmenter> segmenter = perception::make_basic_segmenter(plan.params.perception);
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void expect_same_run(const RunResult& a, const RunResult& b) {
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.metrics.rmse_m, b.metrics.rmse_m);
+  EXPECT_EQ(a.metrics.path_m, b.metrics.path_m);
+  EXPECT_EQ(a.metrics.brushes, b.metrics.brushes);
+  EXPECT_EQ(a.timing.frames, b.timing.frames);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    const Sample &x = a.trajectory[i], &y = b.trajectory[i];
+    ASSERT_EQ(x.tick, y.tick);
+    ASSERT_EQ(x.t_s, y.t_s) << "tick " << x.tick;
+    ASSERT_EQ(x.position, y.position) << "tick " << x.tick;
+    ASSERT_EQ(x.orientation.coeffs(), y.orientation.coeffs()) << "tick " << x.tick;
+    ASSERT_EQ(x.v_cmd, y.v_cmd) << "tick " << x.tick;
+    ASSERT_EQ(x.omega_cmd, y.omega_cmd) << "tick " << x.tick;
+    ASSERT_EQ(x.s_m, y.s_m) << "tick " << x.tick;
+    ASSERT_EQ(x.lateral_m, y.lateral_m) << "tick " << x.tick;
+    ASSERT_EQ(x.cluster_first, y.cluster_first) << "tick " << x.tick;
+    ASSERT_EQ(x.cluster_last, y.cluster_last) << "tick " << x.tick;
+    ASSERT_EQ(x.d_px, y.d_px) << "tick " << x.tick;
+    ASSERT_EQ(x.end_of_row, y.end_of_row) << "tick " << x.tick;
+  }
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].t_s, b.events[i].t_s);
+    EXPECT_EQ(a.events[i].type, b.events[i].type);
+    EXPECT_EQ(a.events[i].data, b.events[i].data) << a.events[i].type;
+  }
+}
+
+TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
+  Fixture& f = fixture();
+  const RunResult whole = simulate(*f.world, f.plan, f.renderer, *f.segmenter);
+  ASSERT_EQ(whole.outcome, Outcome::kTimeout);
+  ASSERT_EQ(whole.trajectory.size(), 240u);
+
+  RunState run = start_run(*f.world, f.plan);
+  EXPECT_EQ(f.world->physics_scene.use_count(), 2);  // the world's scene, not one of its own
+  int frames = 0, masks = 0, decisions = 0;
+  while (!run.ended()) {
+    const std::int64_t tick = run.tick;
+    sense(run, f.renderer);
+    if (run.camera_tick) {
+      // A video writer would take the frame here.
+      EXPECT_EQ(tick % 16, 0);
+      EXPECT_EQ(run.frame.depth_m.cols, run.params.camera.width);
+      EXPECT_EQ(run.frame.label.rows, run.params.camera.height);
+      ++frames;
+    }
+    perceive(run, *f.segmenter);
+    if (run.camera_tick) {
+      EXPECT_EQ(run.mask.cols, run.params.perception.width);
+      EXPECT_EQ(run.mask.rows, run.params.perception.height);
+      ++masks;
+    }
+    decide(run);
+    if (run.camera_tick) {
+      EXPECT_EQ(run.decision.histogram.size(), static_cast<std::size_t>(run.params.perception.width));
+      ++decisions;
+    }
+    actuate(run);
+    EXPECT_EQ(run.tick, tick + 1);
+    record(*f.world, run);
+    EXPECT_EQ(run.result.trajectory.back().tick, run.tick);
+    monitor(run);
+  }
+  EXPECT_EQ(frames, 15);
+  EXPECT_EQ(masks, 15);
+  EXPECT_EQ(decisions, 15);
+  ASSERT_EQ(run.verdict->check, Check::kTimeLimit);
+  expect_same_run(finish(std::move(run)), whole);
+}
+
+TEST(Stages, AStageOutOfOrderThrows) {
+  Fixture& f = fixture();
+  RunState run = start_run(*f.world, f.plan);
+  EXPECT_THROW(decide(run), std::logic_error);  // sense is due
+  sense(run, f.renderer);
+  EXPECT_THROW(sense(run, f.renderer), std::logic_error);
+  EXPECT_THROW(actuate(run), std::logic_error);
+  perceive(run, *f.segmenter);
+  decide(run);
+  actuate(run);
+  record(*f.world, run);
+  EXPECT_THROW(finish(std::move(run)), std::logic_error);  // not ended
+  monitor(run);
+  EXPECT_EQ(run.next, Stage::kSense);
+  while (step(*f.world, run, f.renderer, *f.segmenter)) {
+  }
+  EXPECT_EQ(run.next, Stage::kEnded);
+  EXPECT_THROW(sense(run, f.renderer), std::logic_error);  // the run has ended
+}
+
+}  // namespace
+}  // namespace lavender::sim
