@@ -2,13 +2,15 @@
 // physics.rate_hz / loop.camera_rate_hz ticks. A tick is six stages, each a
 // plain call on the run's state (docs/architecture.md):
 //
-//   sense     render RGB-D + labels from the robot's camera   } camera ticks
-//   perceive  segment the frame into a crop mask              } only; other
-//   decide    the controller's decision, its command queued   } ticks pass
-//             for the latency                                 } through
+//   sense     render RGB-D + labels from the robot's camera      (camera ticks)
+//   perceive  segment the frame into a crop mask                 (camera ticks)
+//   decide    the controller's decision; its command is queued   (camera ticks)
+//             for the latency (latency_queue.h)
 //   actuate   the command due now in force, one physics step
 //   record    the tick's sample and brush events
 //   monitor   the monitors (monitors.h): they may end the run
+//
+// On the other ticks the three camera stages do nothing.
 //
 // start_run() makes the state, step() runs one tick's stages and finish()
 // makes the result with its metrics; simulate() is those three. A caller
