@@ -1,7 +1,7 @@
 // Everything a run reads and never changes: the generated field, the plant
-// meshes and the robot model. Kept apart from per-run state so that it can
-// be built once and shared read-only by every run that drives it
-// (docs/architecture.md#what-is-per-world-what-is-per-run).
+// meshes, the robot model and the field's static physics scene. Kept apart
+// from per-run state so that it can be built once and shared read-only by
+// every run that drives it (docs/architecture.md#what-is-per-world-what-is-per-run).
 #pragma once
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 
 #include "lavender/field/field.h"
 #include "lavender/mesh/model_meshes.h"
+#include "lavender/physics/static_scene.h"
 #include "lavender/physics/urdf_model.h"
 #include "lavender/sim/scenario.h"
 
@@ -18,6 +19,9 @@ struct World {
   field::Field field;
   mesh::ModelMeshes meshes;
   physics::RobotModel robot;
+  // Built by load_world. A World made by hand may leave it empty: each run
+  // then builds its own from the field.
+  std::shared_ptr<const physics::StaticScene> physics_scene;
 };
 
 // The field a run drives: the world file with its overrides, generated with
@@ -27,6 +31,7 @@ struct World {
 field::Field make_field(const WorldRef& world, std::uint64_t run_seed);
 
 // Loads a whole world. `with_meshes` false skips the meshes (validation only).
+// Throws InputError.
 std::shared_ptr<const World> load_world(const WorldRef& world, const physics::RobotParams& robot,
                                         std::uint64_t run_seed, bool with_meshes = true);
 
