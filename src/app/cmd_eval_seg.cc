@@ -37,7 +37,10 @@ int cmd_eval_seg(const Argv& argv) {
 
   nn::EvalOptions options;
   options.pictures = pictures;
-  if (const auto out = args->value("--out")) options.pictures_dir = *out;
+  if (const auto out = args->value("--out")) {
+    options.pictures_dir = *out;
+    io::create_output_folder(options.pictures_dir, "--out " + *out);
+  }
   const nn::EvalReport report = nn::evaluate(model, data, options);
   const std::string table = "model " + *model_file + " (" + model.config().arch + ") on " + *data_dir + "\n" +
                             nn::format_report(report);

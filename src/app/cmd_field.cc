@@ -32,7 +32,8 @@ std::uint64_t parse_seed(const std::string& text) {
 // The assets beside the world's folder (worlds/../assets), else ./assets.
 std::filesystem::path default_assets(const std::filesystem::path& world) {
   const auto beside = world.parent_path() / ".." / "assets";
-  if (std::filesystem::exists(beside / field::kManifestPath)) return beside.lexically_normal();
+  std::error_code ec;
+  if (std::filesystem::exists(beside / field::kManifestPath, ec)) return beside.lexically_normal();
   return "assets";
 }
 
@@ -59,6 +60,7 @@ int cmd_field(const Argv& argv) {
   const field::Field f = field::generate_field(spec, seed, catalog);
 
   const std::filesystem::path dir = *out;
+  io::create_output_folder(dir, "--out " + dir.string());
   io::write_file_atomic(dir / "field.json", field::field_json_text(f, assets, config::to_json(spec)));
   io::write_bgr(dir / "field.png", field::draw_top_view(f));
 

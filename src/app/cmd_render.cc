@@ -110,7 +110,7 @@ int cmd_render(const Argv& argv) {
   std::filesystem::path assets = "assets";
   if (const auto a = args->value("--assets")) {
     assets = *a;
-  } else if (std::filesystem::exists(world.parent_path() / ".." / "assets")) {
+  } else if (std::error_code ec; std::filesystem::exists(world.parent_path() / ".." / "assets", ec)) {
     assets = (world.parent_path() / ".." / "assets").lexically_normal();
   }
 
@@ -120,7 +120,7 @@ int cmd_render(const Argv& argv) {
     const bool camera_key = s.rfind("camera.", 0) == 0 || s.rfind("lighting.", 0) == 0 || s.rfind("render.", 0) == 0;
     (camera_key ? camera_sets : world_sets).push_back(s);
   }
-  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"))
+  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"), "config file")
                                                  : config::from_string("{}", "(defaults)");
   config::apply_overrides(doc, camera_sets);
   const auto cfg = config::read_document<RenderConfig>(doc);
@@ -133,6 +133,8 @@ int cmd_render(const Argv& argv) {
   const field::WorldSpec spec = field::load_world(world, world_sets);
   const field::Field f = field::generate_field(spec, seed, assets);
   const render::ModelMeshes meshes = render::load_model_meshes(f);
+  const std::filesystem::path dir = *out;
+  io::create_output_folder(dir, "--out " + dir.string());
   const auto t1 = std::chrono::steady_clock::now();
   render::Renderer renderer(f, meshes, cfg.render, device);
   const auto t2 = std::chrono::steady_clock::now();
@@ -152,7 +154,6 @@ int cmd_render(const Argv& argv) {
   }
   const std::clock_t cpu1 = std::clock();
 
-  const std::filesystem::path dir = *out;
   io::write_rgb(dir / "rgb.png", frame.rgb);
   io::write_depth_mm_png(dir / "depth.png", frame.depth_m);
   io::write_gray(dir / "label.png", frame.label);

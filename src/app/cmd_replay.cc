@@ -9,6 +9,7 @@
 #include "lavender/common/error.h"
 #include "lavender/config/visit.h"
 #include "lavender/control/controller.h"
+#include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/perception/params.h"
 #include "lavender/replay/overlay.h"
@@ -53,7 +54,7 @@ int cmd_replay(const Argv& argv) {
                         .parse(argv);
   if (!args) return kExitOk;
 
-  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"))
+  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"), "config file")
                                                  : config::from_string("{}", "(defaults)");
   if (const auto s = args->value("--segmenter")) config::apply_override(doc, "perception.segmenter=" + *s);
   config::apply_overrides(doc, args->values("--set"));
@@ -72,6 +73,7 @@ int cmd_replay(const Argv& argv) {
   auto segmenter = make_segmenter(cfg.perception);
   control::RowController controller(cfg.controller);
   const auto overlay_dir = args->value("--overlay");
+  if (overlay_dir) io::create_output_folder(*overlay_dir, "--overlay " + *overlay_dir);
   for (const auto& f : frames) {
     const perception::Frame frame = replay::load_frame(f, needs, w, h);
     const cv::Mat mask = segmenter->segment(frame);

@@ -77,7 +77,8 @@ int cmd_run(const Argv& argv) {
   }
   const fs::path out = args->value("--out") ? fs::path(*args->value("--out"))
                                             : sim::repository_root() / "results" / plan.name;
-  fs::create_directories(out);
+  // Only now: bad input leaves nothing behind.
+  io::create_output_folder(out, (args->value("--out") ? "--out " : "results folder ") + out.string());
   std::cerr << "lavender run: " << plan.name << ": " << plan.run_count() << " run(s)"
             << (plan.variants.size() > 1 ? " in " + std::to_string(plan.variants.size()) + " variants" : "")
             << ", " << jobs << " at a time, results in " << out.string() << "\n";

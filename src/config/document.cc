@@ -1,9 +1,9 @@
 #include "lavender/config/document.h"
 
-#include <fstream>
 #include <sstream>
 
 #include "lavender/common/error.h"
+#include "lavender/io/files.h"
 
 namespace lavender::config {
 namespace {
@@ -16,6 +16,19 @@ std::vector<std::string> split_path(const std::string& key_path) {
   return parts;
 }
 
+// True for text of blank lines, comments and document markers only (yaml-cpp
+// reads it as null, as it reads `~`).
+bool holds_no_document(const std::string& text) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::string rest = line.substr(first, line.find_last_not_of(" \t\r") + 1 - first);
+    if (rest != "---" && rest != "...") return false;
+  }
+  return true;
+}
+
 Document parse(const std::string& text, const std::string& source) {
   Document doc;
   doc.source = source;
@@ -24,7 +37,9 @@ Document parse(const std::string& text, const std::string& source) {
   } catch (const YAML::Exception& e) {
     throw InputError(source + ": not valid YAML: " + e.what());
   }
-  if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+  // Nothing but blanks and comments is no document: "all defaults" is `{}`,
+  // said on purpose, never a file that came out empty.
+  if (doc.root.IsNull() && holds_no_document(text)) throw InputError(source + ": the file is empty");
   if (!doc.root.IsMap()) throw InputError(source + ": the top level must be a map of keys");
   return doc;
 }
@@ -41,15 +56,8 @@ std::string Document::origin_of(const std::string& key_path) const {
   }
 }
 
-Document load_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw InputError(file.string() + ": cannot be read (" +
-                     (std::filesystem::exists(file) ? "permission or type" : "no such file") + ")");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file.string());
+Document load_file(const std::filesystem::path& file, std::string_view what) {
+  return parse(io::read_file(file, what), file.string());
 }
 
 Document from_string(const std::string& text, const std::string& source) { return parse(text, source); }

@@ -23,7 +23,7 @@ std::vector<int> ModelCatalog::in_group(const std::string& group) const {
 
 ModelCatalog load_models(const std::filesystem::path& assets_dir) {
   const std::filesystem::path manifest_file = assets_dir / kManifestPath;
-  const Manifest manifest = config::read_document<Manifest>(config::load_file(manifest_file));
+  const Manifest manifest = config::read_document<Manifest>(config::load_file(manifest_file, "model manifest"));
   ModelCatalog catalog;
   catalog.assets_dir = assets_dir;
   for (std::size_t i = 0; i < manifest.models.size(); ++i) {

@@ -85,7 +85,7 @@ void WorldSpec::validate(const config::Checker& c) const {
 }
 
 WorldSpec load_world(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  config::Document doc = config::load_file(file);
+  config::Document doc = config::load_file(file, "world file");
   config::apply_overrides(doc, overrides);
   WorldSpec spec = config::read_document<WorldSpec>(doc);
   spec.source = file.string();

@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 cv::Mat read_any(const fs::path& file) {
-  if (!fs::exists(file)) throw InputError(file.string() + ": no such file");
+  check_input_file(file, "PNG image");
   cv::Mat img = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
   if (img.empty()) throw InputError(file.string() + ": not a readable image");
   return img;

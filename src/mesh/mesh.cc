@@ -6,6 +6,7 @@
 #include <assimp/scene.h>
 
 #include "lavender/common/error.h"
+#include "lavender/io/files.h"
 
 namespace lavender::mesh {
 
@@ -62,7 +63,7 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
 
 Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   const std::string name = file.string();
-  if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such mesh file");
+  io::check_input_file(file, "mesh file");
   if (!(options.scale > 0)) throw InputError(name + ": mesh scale must be > 0");
   Assimp::Importer importer;
   // Smooth normals with joined vertices: flat normals would split every

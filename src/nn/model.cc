@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "lavender/common/error.h"
+#include "lavender/io/files.h"
 #include "net.h"
 
 namespace lavender::nn {
@@ -289,22 +290,35 @@ void SegmentationModel::save(const std::filesystem::path& file) const {
   archive.write("arch", c10::IValue(impl_->config.arch));
   archive.write("low_stride", c10::IValue(static_cast<int64_t>(impl_->config.low_stride)));
   impl_->net->save(archive);
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  save_archive(archive, file);
+}
+
+void save_archive(torch::serialize::OutputArchive& archive, const std::filesystem::path& file) {
+  if (file.has_parent_path()) io::create_output_folder(file.parent_path(), file.string());
   const std::filesystem::path tmp = file.string() + ".tmp";
-  archive.save_to(tmp.string());
-  std::filesystem::rename(tmp, file);
+  try {
+    archive.save_to(tmp.string());
+  } catch (const c10::Error& e) {
+    throw InputError(file.string() + ": cannot be written (" + e.what_without_backtrace() + ")");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) throw InputError(file.string() + ": cannot be replaced (" + ec.message() + ")");
+}
+
+void load_archive(torch::serialize::InputArchive& archive, const std::filesystem::path& file, const std::string& what) {
+  io::check_input_file(file, what);
+  try {
+    archive.load_from(file.string());
+  } catch (const std::exception&) {
+    throw InputError(file.string() + ": not a readable " + what + " (corrupt or truncated?)");
+  }
 }
 
 SegmentationModel SegmentationModel::load(const std::filesystem::path& file) {
   tune_allocator();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": model file not found");
   torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(file.string());
-  } catch (const std::exception&) {
-    throw InputError(file.string() + ": not a readable model file (corrupt or truncated?)");
-  }
+  load_archive(archive, file, "model file");
   c10::IValue format, arch;
   if (!archive.try_read("format", format) || !format.isString() || format.toStringRef() != kFormat ||
       !archive.try_read("arch", arch) || !arch.isString()) {

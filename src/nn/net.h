@@ -7,6 +7,7 @@
 // 1 x 1 branch gated by a global-pooled sigmoid, one logit per pixel.
 #pragma once
 
+#include <filesystem>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -107,5 +108,12 @@ struct SegmentationModel::Impl {
 // The model's input tensor for a batch of RGB frames (CV_8UC3, same size):
 // N x 3 x H x W floats in [0, 1], channels-last.
 torch::Tensor to_input(const std::vector<const cv::Mat*>& rgb);
+
+// Archives on disk (the model, the training checkpoint). Saving is atomic
+// (temporary file, then rename) and creates the folder; loading checks the
+// file first (io::check_input_file) and turns torch's refusal into an
+// InputError "<file>: not a readable <what> (corrupt or truncated?)".
+void save_archive(torch::serialize::OutputArchive& archive, const std::filesystem::path& file);
+void load_archive(torch::serialize::InputArchive& archive, const std::filesystem::path& file, const std::string& what);
 
 }  // namespace lavender::nn

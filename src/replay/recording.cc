@@ -6,14 +6,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lavender/common/error.h"
+#include "lavender/io/files.h"
 #include "lavender/io/images.h"
 
 namespace lavender::replay {
 namespace fs = std::filesystem;
 
 std::vector<FrameFiles> scan_recording(const fs::path& dir, const RecordingNeeds& needs) {
-  if (!fs::exists(dir)) throw InputError(dir.string() + ": no such folder");
-  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a folder");
+  io::check_input_folder(dir, "recording folder");
   static const std::regex kName(R"(^(\d{6,})_(rgb|depth|mask)\.png$)");
   std::map<long long, FrameFiles> frames;
   for (const auto& entry : fs::directory_iterator(dir)) {

@@ -47,7 +47,7 @@ struct Results {
 Results from_summary(const fs::path& file) {
   json j;
   try {
-    j = json::parse(io::read_file(file));
+    j = json::parse(io::read_file(file, "summary.json"));
   } catch (const json::parse_error& e) {
     bad(file, std::string("not valid JSON: ") + e.what());
   }
@@ -91,7 +91,7 @@ Results from_summary(const fs::path& file) {
 }
 
 Results from_table(const fs::path& file) {
-  std::istringstream in(io::read_file(file));
+  std::istringstream in(io::read_file(file, "table.csv"));
   std::string line;
   std::vector<std::string> header, cells;
   if (!std::getline(in, line) || !csv::split(line, header)) bad(file, "empty or unreadable header");
@@ -142,12 +142,11 @@ Results from_table(const fs::path& file) {
 
 Results load(const fs::path& path) {
   fs::path file = path;
-  if (fs::is_directory(path)) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
     file = path / "summary.json";
-    if (!fs::exists(file)) file = path / "table.csv";
-    if (!fs::exists(file)) bad(path, "holds neither summary.json nor table.csv");
-  } else if (!fs::exists(path)) {
-    bad(path, "does not exist");
+    if (!fs::exists(file, ec)) file = path / "table.csv";
+    if (!fs::exists(file, ec)) bad(path, "holds neither summary.json nor table.csv");
   }
   return file.extension() == ".csv" ? from_table(file) : from_summary(file);
 }

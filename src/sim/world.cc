@@ -44,7 +44,8 @@ fs::path repository_root() {
 
 fs::path resolve(const std::string& path) {
   const fs::path p(path);
-  if (p.is_absolute() || fs::exists(p)) return p;
+  std::error_code ec;  // a path that cannot be looked at is the readers' to report
+  if (p.is_absolute() || fs::exists(p, ec)) return p;
   return repository_root() / p;
 }
 

@@ -114,10 +114,10 @@ TEST(Config, OverridesAreValidatedTheSameWayAndNamed) {
   EXPECT_EQ(o.count, 9);
   EXPECT_EQ(o.inner.gain, 0.5);
   EXPECT_EQ(o.inner.range, (std::vector<double>{2, 3}));
-  EXPECT_EQ(error_of("", {"inner.gain=-1"}), "--set: inner.gain: must be > 0, got -1");
-  EXPECT_THAT(error_of("", {"inner.gian=1"}), HasSubstr("--set: inner.gian: unknown key"));
-  EXPECT_EQ(error_of("", {"=3"}), "--set =3: must have the form key.path=value");
-  EXPECT_EQ(error_of("", {"count"}), "--set count: must have the form key.path=value");
+  EXPECT_EQ(error_of("{}", {"inner.gain=-1"}), "--set: inner.gain: must be > 0, got -1");
+  EXPECT_THAT(error_of("{}", {"inner.gian=1"}), HasSubstr("--set: inner.gian: unknown key"));
+  EXPECT_EQ(error_of("{}", {"=3"}), "--set =3: must have the form key.path=value");
+  EXPECT_EQ(error_of("{}", {"count"}), "--set count: must have the form key.path=value");
   EXPECT_EQ(error_of("count: 3\n", {"count.x=1"}), "--set count.x: count is not a map of keys");
 }
 
@@ -134,14 +134,30 @@ TEST(Config, WritesTheConfigurationAsUsed) {
 }
 
 TEST(Config, MissingFileAndBadYaml) {
-  try {
-    load_file("/nonexistent/w.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/w.yaml: cannot be read"));
-  }
+  EXPECT_THAT([] { load_file("/nonexistent/w.yaml", "world file"); },
+              ::testing::ThrowsMessage<InputError>(::testing::StrEq("/nonexistent/w.yaml: no such file")));
+  EXPECT_THAT([] { load_file("/tmp", "world file"); },
+              ::testing::ThrowsMessage<InputError>(::testing::StrEq("/tmp: is a folder, not a world file")));
   EXPECT_THROW(from_string("a: [1, 2\n", "bad.yaml"), InputError);
   EXPECT_THROW(from_string("- 1\n- 2\n", "list.yaml"), InputError);
+}
+
+TEST(Config, AnEmptyDocumentIsAnErrorNotAllDefaults) {
+  const auto message = [](const std::string& yaml) {
+    try {
+      from_string(yaml, "s.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (const char* empty : {"", "\n  \n", "# a comment\n# another\n", "---\n# c\n...\n"}) {
+    EXPECT_EQ(message(empty), "s.yaml: the file is empty") << "[" << empty << "]";
+  }
+  EXPECT_EQ(message("~\n"), "s.yaml: the top level must be a map of keys");
+  EXPECT_EQ(message("just words\n"), "s.yaml: the top level must be a map of keys");
+  EXPECT_EQ(message("{}\n"), "");  // all defaults, said on purpose
+  EXPECT_EQ(message("# header\na: 1\n"), "");
 }
 
 TEST(Config, ControllerKeys) {

@@ -51,6 +51,33 @@ TEST(FieldCommand, BadSpecExitsWithStatusTwoNamingFileAndKey) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));  // validated before anything is written
 }
 
+TEST(FieldCommand, AFolderOrAnEmptyFileIsNoWorld) {
+  const auto dir = test::temp_dir("cli_not_a_world");
+  std::filesystem::create_directories(dir / "worlds");
+  const std::string assets = " --assets " + test::kAssets.string();
+  CommandResult r = run("field " + (dir / "worlds").string() + " --out " + (dir / "out").string() + assets);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find((dir / "worlds").string() + ": is a folder, not a world file"), std::string::npos) << r.output;
+  std::ofstream(dir / "empty.yaml").close();
+  r = run("field " + (dir / "empty.yaml").string() + " --out " + (dir / "out").string() + assets);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find((dir / "empty.yaml").string() + ": the file is empty"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(FieldCommand, OutThatCannotBeCreatedExitsTwo) {
+  const auto dir = test::temp_dir("cli_bad_out");
+  std::ofstream(dir / "file") << "x";
+  const std::string world = (test::kRepo / "worlds/smoke.yaml").string();
+  CommandResult r = run("field " + world + " --out /proc/x");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out /proc/x: cannot create the folder (No such file or directory)"), std::string::npos)
+      << r.output;
+  r = run("field " + world + " --out " + (dir / "file").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out " + (dir / "file").string() + ": is a file, not a folder"), std::string::npos) << r.output;
+}
+
 TEST(FieldCommand, BadFlagsExitWithStatusTwo) {
   const std::string world = (test::kRepo / "worlds/smoke.yaml").string();
   const auto out = test::temp_dir("cli_flags").string();

@@ -82,6 +82,21 @@ TEST(LoadMesh, BadFilesAreInputErrorsNamingTheFile) {
   }
 }
 
+TEST(LoadMesh, EmptyFileOrFolderSaysSo) {
+  const fs::path dir = temp_dir("empty");
+  std::ofstream(dir / "zero.ply").close();
+  const auto message = [](const fs::path& file) {
+    try {
+      load_mesh(file);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message(dir / "zero.ply"), (dir / "zero.ply").string() + ": the file is empty");
+  EXPECT_EQ(message(dir), dir.string() + ": is a folder, not a mesh file");
+}
+
 TEST(Assets, EveryMeshLoadsWithinItsTriangleBudget) {
   int files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(kAssets)) {

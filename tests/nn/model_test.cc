@@ -18,14 +18,14 @@ cv::Mat toy_rgb(int size, std::uint64_t seed) {
   return testing::toy_frame(size, rng).rgb;
 }
 
-// Expects `fn` to throw an InputError whose message names `file`.
+// Expects `fn` to throw an InputError whose message names `file` (and says `what`).
 template <class Fn>
-void expect_input_error_naming(Fn fn, const std::filesystem::path& file) {
+void expect_input_error_naming(Fn fn, const std::filesystem::path& file, const std::string& what = "") {
   try {
     fn();
     FAIL() << "no InputError for " << file;
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": " + what), std::string::npos) << e.what();
   }
 }
 
@@ -100,11 +100,15 @@ TEST(SegmentationModel, SaveLoadRoundTripIsExact) {
 TEST(SegmentationModel, MissingOrCorruptWeightsNameTheFile) {
   const auto dir = fresh_dir("corrupt");
   const auto missing = dir / "missing.pt";
-  expect_input_error_naming([&] { SegmentationModel::load(missing); }, missing);
+  expect_input_error_naming([&] { SegmentationModel::load(missing); }, missing, "no such file");
+  expect_input_error_naming([&] { SegmentationModel::load(dir); }, dir, "is a folder, not a model file");
+  const auto empty = dir / "empty.pt";
+  std::ofstream(empty).close();
+  expect_input_error_naming([&] { SegmentationModel::load(empty); }, empty, "the file is empty");
 
   const auto garbage = dir / "garbage.pt";
   std::ofstream(garbage) << "this is not a model";
-  expect_input_error_naming([&] { SegmentationModel::load(garbage); }, garbage);
+  expect_input_error_naming([&] { SegmentationModel::load(garbage); }, garbage, "not a readable model file");
 
   const auto good = dir / "good.pt";
   SegmentationModel(ModelConfig{"small"}).save(good);

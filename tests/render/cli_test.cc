@@ -64,6 +64,13 @@ TEST(RenderCommand, BadInputExitsWithStatus2) {
   r = run_lavender("render " + kWorld + " --pose 1,2,0");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--out DIR is required"), std::string::npos) << r.err;
+  r = run_lavender("render " + kWorld + " --pose 1,2,0 --out /proc/x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--out /proc/x: cannot create the folder (No such file or directory)"), std::string::npos) << r.err;
+  r = run_lavender("render " + dir.path().string() + " --pose 1,2,0 --out " + (dir / "out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(dir.path().string() + ": is a folder, not a world file"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace

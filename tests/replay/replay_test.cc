@@ -273,7 +273,29 @@ class ReplayBadInput : public ::testing::Test {
 
 TEST_F(ReplayBadInput, MissingFolder) { expect_bad("replay /nonexistent/rec", "/nonexistent/rec: no such folder"); }
 
-TEST_F(ReplayBadInput, NoFrames) { expect_bad("replay " + dir.path().string(), "no frames"); }
+TEST_F(ReplayBadInput, EmptyFolderOrAFile) {
+  expect_bad("replay " + dir.path().string(), dir.path().string() + ": the folder is empty");
+  std::ofstream(dir / "notes.txt") << "no frames here";
+  expect_bad("replay " + (dir / "notes.txt").string(), "notes.txt: is a file, not a recording folder");
+}
+
+TEST_F(ReplayBadInput, NoFrames) {
+  std::ofstream(dir / "notes.txt") << "no frames here";
+  expect_bad("replay " + dir.path().string(), "no frames");
+}
+
+TEST_F(ReplayBadInput, EmptyImageFile) {
+  write_depth("000000_depth.png");
+  std::ofstream(dir / "000000_mask.png").close();
+  expect_bad("replay " + dir.path().string() + " --segmenter mask", "000000_mask.png: the file is empty");
+}
+
+TEST_F(ReplayBadInput, OverlayFolderThatCannotBeCreated) {
+  write_depth("000000_depth.png");
+  cv::imwrite((dir / "000000_mask.png").string(), cv::Mat::zeros(24, 32, CV_8UC1));
+  expect_bad("replay " + dir.path().string() + " --segmenter mask --overlay /proc/x",
+             "--overlay /proc/x: cannot create the folder (No such file or directory)");
+}
 
 TEST_F(ReplayBadInput, MissingPartnerFiles) {
   write_depth("000000_depth.png");
@@ -310,7 +332,9 @@ TEST_F(ReplayBadInput, BadKeysAndOptions) {
   expect_bad("replay " + d + " --segmenter mask --set controller.windw=3", "--set: controller.windw: unknown key");
   expect_bad("replay " + d + " --segmenter magic", "perception.segmenter: must be one of");
   expect_bad("replay " + d + " --frobnicate", "unknown option --frobnicate");
-  expect_bad("replay " + d + " --config /nonexistent.yaml", "/nonexistent.yaml: cannot be read");
+  expect_bad("replay " + d + " --config /nonexistent.yaml", "/nonexistent.yaml: no such file");
+  std::ofstream(dir / "empty.yaml") << "# nothing\n";
+  expect_bad("replay " + d + " --segmenter mask --config " + (dir / "empty.yaml").string(), "empty.yaml: the file is empty");
   std::ofstream(dir / "c.yaml") << "controller:\n  depth_threshold_m: -1\n";
   expect_bad("replay " + d + " --segmenter mask --config " + (dir / "c.yaml").string(),
              "c.yaml: controller.depth_threshold_m: must be > 0, got -1");

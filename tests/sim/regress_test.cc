@@ -122,7 +122,9 @@ TEST_F(Regress, BadFilesNameTheFile) {
       EXPECT_THAT(e.what(), HasSubstr(message));
     }
   };
-  expect_error(dir / "absent.json", "does not exist");
+  expect_error(dir / "absent.json", "no such file");
+  io::write_file_atomic(dir / "zero.csv", "");
+  expect_error(dir / "zero.csv", "the file is empty");
   std::filesystem::create_directories(dir / "empty");
   expect_error(dir / "empty", "holds neither summary.json nor table.csv");
   io::write_file_atomic(dir / "bad.json", "{\"runs\": 3");

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -26,11 +27,12 @@ struct Document {
   std::string origin_of(const std::string& key_path) const;
 };
 
-// Loads a YAML file whose top level is a map (an empty file is an empty map).
-// Throws InputError naming the file when it is missing or malformed.
-Document load_file(const std::filesystem::path& file);
+// Loads a YAML file whose top level is a map. Throws InputError naming the
+// file when it is missing, a folder (`what` says what it should be, e.g.
+// "world file"), unreadable, empty or only comments, malformed, or not a map.
+Document load_file(const std::filesystem::path& file, std::string_view what = "YAML file");
 
-// Parses YAML text; `source` names it in messages.
+// Parses YAML text, by the same rules; `source` names it in messages.
 Document from_string(const std::string& text, const std::string& source);
 
 // Applies one "key.path=value" assignment; the value is parsed as YAML, so

@@ -32,7 +32,8 @@ struct LoadOptions {
 
 // Loads every mesh of a file into one, in the file's root frame (node
 // transforms applied). Throws InputError naming the file when it is missing,
-// cannot be parsed, or holds no triangles.
+// a folder, empty or unreadable (io::check_input_file), cannot be parsed, or
+// holds no triangles.
 Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options = {});
 
 }  // namespace lavender::mesh

@@ -22,8 +22,8 @@ struct RecordingNeeds {
 };
 
 // Lists the frames of a folder in index order. Throws InputError when the
-// folder is missing, holds no frames, or a frame lacks a file it needs (the
-// message names the missing file).
+// folder is missing, a file, empty or unreadable, holds no frames, or a frame
+// lacks a file it needs (the message names the missing file).
 std::vector<FrameFiles> scan_recording(const std::filesystem::path& dir, const RecordingNeeds& needs);
 
 // Reads one frame and resizes it to width x height (area averaging for RGB,
