@@ -6,5 +6,5 @@ find_package(urdfdom REQUIRED)
 lavender_module(physics
   SOURCES urdf_model.cc skid_steer.cc world.cc
   DEPS lavender_config lavender_geometry Eigen3::Eigen
-  PRIVATE_DEPS urdfdom::urdfdom_model ${BULLET_LIBRARIES})
+  PRIVATE_DEPS lavender_io urdfdom::urdfdom_model ${BULLET_LIBRARIES})
 target_include_directories(lavender_physics SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})

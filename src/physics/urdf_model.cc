@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "lavender/common/error.h"
+#include "lavender/config/visit.h"
+#include "lavender/io/files.h"
 
 namespace lavender::physics {
 
@@ -78,7 +80,11 @@ std::string expand_optenv(const fs::path& file, std::string xml) {
   return xml;
 }
 
-Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
+// `element` names the pose's owner for the message about a non-finite value.
+Eigen::Isometry3d to_isometry(const fs::path& file, const std::string& element, const urdf::Pose& p) {
+  const Eigen::Vector4d q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  const Eigen::Vector3d xyz(p.position.x, p.position.y, p.position.z);
+  if (!xyz.allFinite() || !q.allFinite()) fail(file, element, "origin: xyz and rpy must be finite numbers");
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
@@ -118,8 +124,14 @@ fs::path resolve_mesh(const fs::path& urdf_file, const std::string& uri, const U
   } else {
     found = fs::path(uri).is_absolute() ? fs::path(uri) : urdf_file.parent_path() / uri;
   }
-  if (!fs::is_regular_file(found)) {
+  std::error_code ec;
+  if (!fs::exists(found, ec)) {
     fail(urdf_file, element, "mesh \"" + uri + "\" not found (looked for " + found.string() + ")");
+  }
+  try {
+    io::check_input_file(found, "mesh file");
+  } catch (const InputError& e) {
+    fail(urdf_file, element, "mesh \"" + uri + "\": " + e.what());
   }
   return found;
 }
@@ -128,7 +140,7 @@ Shape to_shape(const fs::path& file, const urdf::GeometrySharedPtr& g, const urd
                const UrdfOptions& options, const std::string& element) {
   if (!g) fail(file, element, "missing <geometry>");
   Shape s;
-  s.link_from_shape = to_isometry(origin);
+  s.link_from_shape = to_isometry(file, element, origin);
   switch (g->type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(*g);
@@ -153,11 +165,42 @@ Shape to_shape(const fs::path& file, const urdf::GeometrySharedPtr& g, const urd
       s.kind = ShapeKind::kMesh;
       s.mesh_file = resolve_mesh(file, m.filename, options, element);
       s.mesh_scale = {m.scale.x, m.scale.y, m.scale.z};
+      if (!s.mesh_scale.allFinite() || (s.mesh_scale.array() == 0).any()) {
+        fail(file, element, "mesh scale must be finite and non-zero");
+      }
       return s;
     }
   }
-  if (!(s.size.array() > 0).all()) fail(file, element, "geometry sizes must be > 0");
+  if (!(s.size.array() > 0).all() || !s.size.allFinite()) fail(file, element, "geometry sizes must be finite and > 0");
   return s;
+}
+
+// The values the physics divides by or integrates with: a mass, and an
+// inertia tensor that some body can have (positive diagonal, principal
+// moments positive and each at most the sum of the other two).
+void check_inertial(const fs::path& file, const std::string& link, const urdf::Inertial& inertial,
+                    const Eigen::Matrix3d& tensor) {
+  if (!(inertial.mass > 0)) fail(file, link, "inertial.mass: must be > 0, got " + config::describe(inertial.mass));
+  if (!std::isfinite(inertial.mass)) fail(file, link, "inertial.mass: must be finite, got " + config::describe(inertial.mass));
+  if (!tensor.allFinite()) fail(file, link, "inertial.inertia: every value must be a finite number");
+  const char* diagonal[] = {"ixx", "iyy", "izz"};
+  for (int i = 0; i < 3; ++i) {
+    if (!(tensor(i, i) > 0)) {
+      fail(file, link, std::string("inertial.inertia.") + diagonal[i] + ": must be > 0, got " + config::describe(tensor(i, i)));
+    }
+  }
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor).eigenvalues();
+  const std::string shown = config::describe(std::vector<double>{moments.x(), moments.y(), moments.z()});
+  if (!(moments.minCoeff() > 0)) {
+    fail(file, link, "inertial.inertia: must be positive definite, principal moments " + shown);
+  }
+  // Moments printed to four digits can miss the equality of a flat body
+  // (izz = ixx + iyy) by a few 1e-4 of it; more than that is a wrong value.
+  const double slack = 1e-3 * moments.maxCoeff();
+  if (moments.maxCoeff() > moments.sum() - moments.maxCoeff() + slack) {
+    fail(file, link, "inertial.inertia: principal moments " + shown +
+                         " break the triangle inequality: each must be <= the sum of the other two");
+  }
 }
 
 // Depth-first from the root so that every joint's parent comes before it.
@@ -191,11 +234,7 @@ Eigen::Isometry3d RobotModel::base_from_link(int link) const {
 }
 
 RobotModel load_urdf(const fs::path& file, const UrdfOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read the URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string xml = expand_optenv(file, text.str());
+  const std::string xml = expand_optenv(file, io::read_file(file, "URDF file"));
 
   std::vector<std::string> messages;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_quietly(xml, messages);
@@ -229,11 +268,11 @@ RobotModel load_urdf(const fs::path& file, const UrdfOptions& options) {
     const std::string where = "link \"" + ul->name + "\"";
     if (ul->inertial) {
       const auto& I = *ul->inertial;
-      if (!(I.mass >= 0) || !std::isfinite(I.mass)) fail(file, where + " <inertial>", "mass must be >= 0");
-      link.mass_kg = I.mass;
-      const Eigen::Isometry3d link_from_inertial = to_isometry(I.origin);
       Eigen::Matrix3d tensor;
       tensor << I.ixx, I.ixy, I.ixz, I.ixy, I.iyy, I.iyz, I.ixz, I.iyz, I.izz;
+      check_inertial(file, where, I, tensor);
+      link.mass_kg = I.mass;
+      const Eigen::Isometry3d link_from_inertial = to_isometry(file, where + " <inertial>", I.origin);
       link.com_in_link = link_from_inertial.translation();
       link.inertia_in_link = link_from_inertial.linear() * tensor * link_from_inertial.linear().transpose();
     }
@@ -278,17 +317,27 @@ RobotModel load_urdf(const fs::path& file, const UrdfOptions& options) {
     if (uj->mimic) fail(file, where + " <mimic>", "mimic joints are not supported");
     joint.parent = model.find_link(uj->parent_link_name);
     joint.child = model.find_link(uj->child_link_name);
-    joint.parent_from_joint = to_isometry(uj->parent_to_joint_origin_transform);
+    joint.parent_from_joint = to_isometry(file, where, uj->parent_to_joint_origin_transform);
     if (joint.kind != JointKind::kFixed) {
       const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-      if (!(axis.norm() > 1e-9)) fail(file, where + " <axis>", "axis must not be zero");
+      if (!axis.allFinite() || !(axis.norm() > 1e-9)) fail(file, where + " <axis>", "axis must be finite and not zero");
       joint.axis = axis.normalized();
+    }
+    if (const auto& limit = uj->limits) {
+      for (const auto& [key, value] : {std::pair{"effort", limit->effort}, {"velocity", limit->velocity}}) {
+        if (!std::isfinite(value) || value < 0) {
+          fail(file, where, std::string("limit.") + key + ": must be finite and >= 0, got " + config::describe(value));
+        }
+      }
     }
     if (joint.kind == JointKind::kRevolute) {
       if (!uj->limits) fail(file, where + " <limit>", "a revolute joint needs limits");
       joint.lower_rad = uj->limits->lower;
       joint.upper_rad = uj->limits->upper;
-      if (!(joint.lower_rad <= joint.upper_rad)) fail(file, where + " <limit>", "lower must be <= upper");
+      if (!std::isfinite(joint.lower_rad) || !std::isfinite(joint.upper_rad) || !(joint.lower_rad <= joint.upper_rad)) {
+        fail(file, where, "limit: lower must be <= upper, both finite, got lower " + config::describe(joint.lower_rad) +
+                              ", upper " + config::describe(joint.upper_rad));
+      }
     }
     model.joints.push_back(std::move(joint));
   }

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "lavender/common/error.h"
 #include "lavender/field/spec.h"
+#include "lavender/physics/urdf_model.h"
 
 namespace lavender::sim {
 namespace {
@@ -82,7 +84,17 @@ std::string run_id(int index, std::uint64_t seed) {
   return buf;
 }
 
-// Checks what only the world can tell: that it loads and has the corridor.
+// The segmenters a closed-loop run can feed: it renders its frames, so it has
+// no recorded masks (`mask` is for lavender replay).
+const std::vector<std::string> kRunSegmenters{"oracle", "colour", "nn"};
+
+// What only the files can tell, each file read once: that the world loads and
+// has the corridor, and that the URDF is a robot the physics can drive.
+struct FileChecks {
+  std::map<std::string, int> corridor_counts;  // by world file and overrides
+  std::set<std::string> urdfs;                 // loaded and found good
+};
+
 void check_world(const ScenarioParams& p, const RunPlan& run, const std::string& file,
                  std::map<std::string, int>& corridor_counts) {
   const std::string key = p.world.file + "|" + [&] {
@@ -102,9 +114,34 @@ void check_world(const ScenarioParams& p, const RunPlan& run, const std::string&
     throw InputError(file + ": corridors: " + run.id + " drives corridor " + std::to_string(run.corridor) + " but " +
                      p.world.file + " has " + std::to_string(it->second) + " (0 to " + std::to_string(it->second - 1) + ")");
   }
-  if (!std::filesystem::exists(resolve(p.robot.urdf))) {
-    throw InputError(file + ": robot.urdf: no such file, got " + p.robot.urdf);
+}
+
+// The URDF parsed into the robot model (values and meshes checked there), so a
+// bad robot stops the plan instead of failing every run.
+// `origin` names where the key was set: the file, `--set`, or a run's set list.
+void check_robot(const ScenarioParams& p, const std::string& origin, std::set<std::string>& urdfs) {
+  if (urdfs.count(p.robot.urdf) != 0) return;
+  try {
+    physics::load_urdf(resolve(p.robot.urdf));
+  } catch (const InputError& e) {
+    throw InputError(origin + ": robot.urdf: " + e.what());
   }
+  urdfs.insert(p.robot.urdf);
+}
+
+void check_segmenter(const ScenarioParams& p, const std::string& origin) {
+  const std::string& s = p.perception.segmenter;
+  if (std::find(kRunSegmenters.begin(), kRunSegmenters.end(), s) != kRunSegmenters.end()) return;
+  std::string allowed;
+  for (const auto& k : kRunSegmenters) allowed += (allowed.empty() ? "" : ", ") + k;
+  throw InputError(origin + ": perception.segmenter: must be one of " + allowed + " for lavender run, got " + s +
+                   (s == "mask" ? " (recorded masks exist only for lavender replay)" : ""));
+}
+
+void check_files(const config::Document& doc, const RunPlan& run, const std::string& file, FileChecks& checks) {
+  check_segmenter(run.params, doc.origin_of("perception.segmenter"));
+  check_world(run.params, run, file, checks.corridor_counts);
+  check_robot(run.params, doc.origin_of("robot.urdf"), checks.urdfs);
 }
 
 }  // namespace
@@ -116,7 +153,7 @@ std::size_t Plan::run_count() const {
 }
 
 Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets) {
-  config::Document base = config::load_file(scenario_file);
+  config::Document base = config::load_file(scenario_file, "scenario file");
   for (const auto& set : cli_sets) apply_scenario_override(base, set, "--set");
   const auto scenario = config::read_document<ScenarioParams>(base);
   const std::string file = scenario_file.string();
@@ -134,7 +171,7 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
     for (int i = 0; i < scenario.runs.count; ++i) entries.push_back({scenario.runs.seed + static_cast<std::uint64_t>(i), "", -1, {}});
   }
 
-  std::map<std::string, int> corridor_counts;
+  FileChecks checks;
   const auto variants = sweep_variants(scenario.sweep);
   for (std::size_t v = 0; v < variants.size(); ++v) {
     Variant variant;
@@ -167,7 +204,7 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
                                      : run.params.corridors[i % run.params.corridors.size()];
       run.config_used = config::to_json(run.params);
       run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
-      check_world(run.params, run, file, corridor_counts);
+      check_files(doc, run, file, checks);
       variant.runs.push_back(std::move(run));
     }
     plan.variants.push_back(std::move(variant));

@@ -169,5 +169,75 @@ TEST_F(BadUrdf, CollisionMeshIsRefused) {
               ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr("colmesh.urdf"), HasSubstr("link \"c\" <collision>"))));
 }
 
+TEST_F(BadUrdf, EmptyFileOrFolder) {
+  std::ofstream(dir_ / "empty.urdf").close();
+  EXPECT_THAT([&] { load_urdf(dir_ / "empty.urdf"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("empty.urdf: the file is empty")));
+  EXPECT_THAT([&] { load_urdf(dir_ / "meshes"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("meshes: is a folder, not a URDF file")));
+}
+
+TEST_F(BadUrdf, EmptyMeshOrAFolderForAMesh) {
+  std::ofstream(dir_ / "meshes" / "empty.ply").close();
+  const fs::path empty = write("empty_mesh.urdf", base("meshes/empty.ply") + wheel("l", 0.2) + wheel("r", -0.2));
+  EXPECT_THAT([&] { load_urdf(empty); },
+              ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr("empty_mesh.urdf: link \"base\" <visual> 1: mesh \"meshes/empty.ply\""),
+                                                         HasSubstr("empty.ply: the file is empty"))));
+  const fs::path folder = write("folder_mesh.urdf", base("meshes") + wheel("l", 0.2) + wheel("r", -0.2));
+  EXPECT_THAT([&] { load_urdf(folder); },
+              ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr("folder_mesh.urdf: link \"base\" <visual> 1"),
+                                                         HasSubstr("is a folder, not a mesh file"))));
+}
+
+// A good robot with one text changed, and the message the change must give.
+struct ValueCase {
+  std::string name;     // the test's name
+  std::string from, to; // the first `from` in the robot becomes `to`
+  std::string message;  // what the error must say, after the file's name
+};
+
+void PrintTo(const ValueCase& c, std::ostream* out) { *out << c.from << " -> " << c.to; }
+
+class BadValue : public BadUrdf, public ::testing::WithParamInterface<ValueCase> {};
+
+TEST_P(BadValue, IsRefusedNamingTheFileTheElementAndTheRule) {
+  const ValueCase& c = GetParam();
+  // An arm on a revolute joint, with limits of its own.
+  std::string arm = wheel("arm", 0.3, "revolute");
+  const std::string limits = "lower=\"-1\" upper=\"1\"";
+  arm.replace(arm.find(limits), limits.size(), "lower=\"-0.5\" upper=\"0.5\"");
+  std::string body = base() + wheel("l", 0.2) + wheel("r", -0.2) + arm;
+  const auto at = body.find(c.from);
+  ASSERT_NE(at, std::string::npos) << c.from;
+  body.replace(at, c.from.size(), c.to);
+  const fs::path file = write("bad.urdf", body);
+  EXPECT_THAT([&] { load_urdf(file); }, ::testing::ThrowsMessage<InputError>(HasSubstr("bad.urdf: " + c.message)));
+}
+
+// The first inertial in the body is the base's (mass 10, unit inertia), the
+// first joint limit is that of wheel l; the arm's limits are its own.
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadValue,
+    ::testing::Values(
+        ValueCase{"negative_mass", "<mass value=\"10\"/>", "<mass value=\"-1\"/>",
+                  "link \"base\": inertial.mass: must be > 0, got -1"},
+        ValueCase{"zero_mass", "<mass value=\"1\"/>", "<mass value=\"0\"/>",
+                  "link \"l\": inertial.mass: must be > 0, got 0"},
+        ValueCase{"zero_inertia", "ixx=\"1\"", "ixx=\"0\"", "link \"base\": inertial.inertia.ixx: must be > 0, got 0"},
+        ValueCase{"negative_inertia", "izz=\"1\"", "izz=\"-2\"", "link \"base\": inertial.inertia.izz: must be > 0, got -2"},
+        ValueCase{"inertia_breaks_the_triangle_inequality", "izz=\"1\"", "izz=\"2.5\"",
+                  "link \"base\": inertial.inertia: principal moments [1, 1, 2.5] break the triangle inequality"},
+        ValueCase{"inertia_not_positive_definite", "ixy=\"0\"", "ixy=\"2\"",
+                  "link \"base\": inertial.inertia: must be positive definite"},
+        ValueCase{"limits_upside_down", "lower=\"-0.5\" upper=\"0.5\"", "lower=\"0.5\" upper=\"-0.5\"",
+                  "joint \"arm_joint\": limit: lower must be <= upper, both finite, got lower 0.5, upper -0.5"},
+        ValueCase{"negative_effort", "effort=\"1\"", "effort=\"-3\"",
+                  "joint \"l_joint\": limit.effort: must be finite and >= 0, got -3"},
+        ValueCase{"negative_velocity", "velocity=\"1\"", "velocity=\"-0.5\"",
+                  "joint \"l_joint\": limit.velocity: must be finite and >= 0, got -0.5"},
+        ValueCase{"zero_box", "<box size=\"0.5 0.3 0.2\"/>", "<box size=\"0.5 0 0.2\"/>",
+                  "link \"base\" <collision> 1: geometry sizes must be finite and > 0"}),
+    [](const ::testing::TestParamInfo<ValueCase>& info) { return info.param.name; });
+
 }  // namespace
 }  // namespace lavender::physics

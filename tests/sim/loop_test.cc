@@ -108,7 +108,7 @@ TEST(Loop, BadScenariosExitWithStatusTwoBeforeAnyRun) {
     const auto r = run_lavender("run " + (dir / "s.yaml").string() + " --out " + out.string() + " " + sets);
     EXPECT_EQ(r.status, 2) << yaml << sets << "\n" << r.err;
     EXPECT_THAT(r.err, HasSubstr(message)) << yaml;
-    EXPECT_FALSE(std::filesystem::exists(out / "summary.json"));
+    EXPECT_FALSE(std::filesystem::exists(out));  // checked before the folder is made
   };
   const std::string base = "world: {file: " + kRoot + "/worlds/smoke.yaml}\n";
   expect_bad(base + "controler: {window: 3}\n", "", "s.yaml: controler: unknown key");
@@ -119,6 +119,62 @@ TEST(Loop, BadScenariosExitWithStatusTwoBeforeAnyRun) {
   expect_bad(base, "--set physics.rate_hz=-240", "--set: physics.rate_hz: must be in [10, 10000], got -240");
   expect_bad(base + "runs: {list: [{seed: 1, set: [controller.window=0]}]}\n", "",
              "runs.list[0].set: controller.window: must be an integer >= 1, got 0");
+  expect_bad(base + "perception: {segmenter: mask}\n", "",
+             "s.yaml: perception.segmenter: must be one of oracle, colour, nn for lavender run, got mask");
+  expect_bad("", "", "s.yaml: the file is empty");
+  expect_bad("# only a comment\n", "", "s.yaml: the file is empty");
+  expect_bad("- a list\n", "", "s.yaml: the top level must be a map of keys");
+}
+
+// The shipped Husky with one change, written beside the test's files; its
+// meshes are named by absolute path so that they are still found.
+std::filesystem::path husky_with(const std::filesystem::path& dir, const std::string& from, const std::string& to) {
+  std::string urdf = read(kRoot + "/assets/husky/husky.urdf");
+  const std::string relative = "filename=\"meshes/", absolute = "filename=\"" + kRoot + "/assets/husky/meshes/";
+  for (auto at = urdf.find(relative); at != std::string::npos; at = urdf.find(relative, at + absolute.size())) {
+    urdf.replace(at, relative.size(), absolute);
+  }
+  const auto at = urdf.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << from << " is not in husky.urdf";
+  else urdf.replace(at, from.size(), to);
+  const auto file = dir / "husky.urdf";
+  std::ofstream(file) << urdf;
+  return file;
+}
+
+TEST(Loop, BrokenUrdfExitsTwoBeforeAnyRunWritingNothing) {
+  ScratchDir dir("loop_bad_urdf");
+  const auto out = dir / "out";
+  const auto run_with = [&](const std::filesystem::path& urdf) {
+    return run_lavender("run " + kRoot + "/scenarios/smoke.yaml --out " + out.string() + " --set robot.urdf=" + urdf.string());
+  };
+  // The first mass of a wheel is front_left_wheel_link's.
+  const auto negative = husky_with(dir.path(), "<mass value=\"2.6\"/>", "<mass value=\"-1\"/>");
+  auto r = run_with(negative);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--set: robot.urdf: " + negative.string() +
+                               ": link \"front_left_wheel_link\": inertial.mass: must be > 0, got -1"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  const auto no_mesh = husky_with(dir.path(), "meshes/wheel.ply", "meshes/no_wheel.ply");
+  r = run_with(no_mesh);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(no_mesh.string() + ": link \"front_left_wheel_link\" <visual> 1: mesh"));
+  EXPECT_THAT(r.err, HasSubstr("no_wheel.ply\" not found"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  const auto malformed = husky_with(dir.path(), "</robot>", "");
+  r = run_with(malformed);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(malformed.string() + ": <robot>: not a valid URDF"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Loop, OutThatCannotBeCreatedIsBadInputNotAnInternalError) {
+  const auto r = run_lavender("run " + kRoot + "/scenarios/smoke.yaml --out /proc/x");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--out /proc/x: cannot create the folder (No such file or directory)"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("internal error")));
 }
 
 TEST(Loop, SmokeDoesNotRegressAgainstItsBaseline) {

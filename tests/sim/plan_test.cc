@@ -24,6 +24,15 @@ class PlanTest : public ::testing::Test {
     std::ofstream(dir / "s.yaml") << "world: {file: " << kRoot << "/worlds/paper_sim.yaml}\n" << yaml;
     return make_plan(dir / "s.yaml", sets);
   }
+  // The message of the InputError planning gives, or "".
+  std::string error(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+    try {
+      plan(yaml, sets);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
 };
 
 TEST_F(PlanTest, CountRunsAreSeededInTurnAndTakeCorridorsInTurn) {
@@ -92,14 +101,6 @@ TEST_F(PlanTest, RandomSweepIsSeeded) {
 }
 
 TEST_F(PlanTest, ErrorsNameTheFileAndKey) {
-  const auto error = [&](const std::string& yaml, const std::vector<std::string>& sets = {}) {
-    try {
-      plan(yaml, sets);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   EXPECT_THAT(error("sweep: {keys: [{key: controller.window}]}\n"),
               HasSubstr("s.yaml: sweep.keys[0].values: must list at least one value in grid mode"));
   EXPECT_THAT(error("sweep: {keys: [{key: controller.windw, values: [1]}]}\n"),
@@ -108,6 +109,34 @@ TEST_F(PlanTest, ErrorsNameTheFileAndKey) {
   EXPECT_THAT(error("start: {lateral_m: {kind: uniform, min: 1, max: 0}}\n"), HasSubstr("start.lateral_m.max: must be >= min"));
   EXPECT_THAT(error("", {"world.rows.pitch_m=-1"}), HasSubstr("rows.pitch_m"));
   EXPECT_THAT(error("corridors: [3]\n"), HasSubstr("drives corridor 3 but"));
+}
+
+TEST_F(PlanTest, EveryDistinctUrdfIsLoadedBeforeAnyRun) {
+  const std::string bad = (dir / "bad.urdf").string();
+  std::ofstream(bad) << "<robot name=\"r\"><link name=\"a\"></robot>\n";
+  EXPECT_THAT(error("robot: {urdf: " + bad + "}\n"),
+              HasSubstr("s.yaml: robot.urdf: " + bad + ": <robot>: not a valid URDF"));
+  // Also when only one run of the list drives it.
+  EXPECT_THAT(error("runs:\n  list:\n    - {seed: 1}\n    - {seed: 2, set: [robot.urdf=" + bad + "]}\n"),
+              HasSubstr("s.yaml: runs.list[1].set: robot.urdf: " + bad + ": <robot>: not a valid URDF"));
+  EXPECT_THAT(error("", {"robot.urdf=" + bad}), HasSubstr("--set: robot.urdf: " + bad + ": <robot>"));
+  EXPECT_THAT(error("robot: {urdf: " + (dir / "none.urdf").string() + "}\n"),
+              HasSubstr("s.yaml: robot.urdf: " + (dir / "none.urdf").string() + ": no such file"));
+  EXPECT_EQ(error(""), "");  // the shipped Husky
+}
+
+TEST_F(PlanTest, SegmentersThatRunCannotFeedAreRefused) {
+  EXPECT_THAT(error("perception: {segmenter: mask}\n"),
+              HasSubstr("s.yaml: perception.segmenter: must be one of oracle, colour, nn for lavender run, got mask"));
+  EXPECT_EQ(error("perception: {segmenter: oracle}\n"), "");
+}
+
+TEST_F(PlanTest, AnEmptyScenarioIsNoScenario) {
+  std::ofstream(dir / "empty.yaml") << "# nothing yet\n";
+  EXPECT_THAT([&] { make_plan(dir / "empty.yaml", {}); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("empty.yaml: the file is empty")));
+  EXPECT_THAT([&] { make_plan(dir.path(), {}); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr(": is a folder, not a scenario file")));
 }
 
 }  // namespace

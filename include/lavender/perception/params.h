@@ -35,8 +35,9 @@ struct ColourParams {
 };
 
 struct PerceptionParams {
-  // mask: recorded masks (replay only); oracle: the renderer's exact labels;
-  // colour: the HSV baseline; nn: the MobileNetV3 + LR-ASPP network.
+  // mask: recorded masks (replay only; `lavender run` refuses it in planning);
+  // oracle: the renderer's exact labels; colour: the HSV baseline; nn: the
+  // MobileNetV3 + LR-ASPP network.
   std::string segmenter = "nn";  // as in the paper
   int width = 224;   // the network's and the controller's input size
   int height = 224;

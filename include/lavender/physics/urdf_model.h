@@ -13,6 +13,13 @@
 // element. Closed chains cannot be expressed in URDF; urdfdom's own message
 // (a link with two parents) is passed on.
 //
+// Values are checked here, once, so that no run starts on a robot the
+// physics cannot integrate: an <inertial> has a finite mass > 0 and an
+// inertia whose diagonal is > 0 and whose principal moments are > 0 and
+// satisfy the triangle inequality; joint limits have lower <= upper and
+// effort and velocity >= 0; origins, axes and sizes are finite. Every mesh
+// must be a readable, non-empty file.
+//
 // Mesh paths: relative to the URDF's folder, `file://` absolute, or
 // `package://NAME/rest`, found under an ancestor folder of the URDF named NAME
 // (the ROS package layout) or under one of UrdfOptions::package_paths.
@@ -98,8 +105,8 @@ struct UrdfOptions {
 };
 
 // Parses and checks a URDF file. Throws InputError naming the file and the
-// element for a malformed file, an unsupported feature, a missing mesh or a
-// robot without wheels on both sides.
+// element for a missing, empty or malformed file, an unsupported feature, a
+// bad value, a missing mesh or a robot without wheels on both sides.
 RobotModel load_urdf(const std::filesystem::path& file, const UrdfOptions& options = {});
 
 }  // namespace lavender::physics

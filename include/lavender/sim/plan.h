@@ -31,8 +31,10 @@ struct Plan {
 };
 
 // Reads the scenario and expands it. Throws InputError naming the file and
-// key for any bad value, unknown key, impossible combination, missing world
-// or URDF, corridor that does not exist, or unavailable segmenter.
+// key for any bad value, unknown key, impossible combination, missing world,
+// corridor that does not exist, a segmenter `run` cannot feed (mask), or a
+// URDF that physics::load_urdf refuses (each distinct URDF is loaded once:
+// its values, meshes and wheels). The nn weights are the caller's to load.
 Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets);
 
 }  // namespace lavender::sim
