@@ -1,5 +1,6 @@
 // lavender dataset: renders a labelled segmentation dataset (RGB, crop mask
-// from the exact labels, depth, index.jsonl with per-frame conditions) in the
+// from the exact labels, depth, index.jsonl with per-frame conditions,
+// dataset.json with the command and seed that made it) in the
 // layout of include/lavender/nn/dataset.h, with domain randomisation. A
 // dataset is a function of (worlds, frames, seed, frames per field).
 #include <algorithm>
@@ -101,8 +102,9 @@ int cmd_dataset(const Argv& argv) {
   const auto args =
       ArgParser("dataset",
                 "Renders a labelled segmentation dataset: NNNNNN_rgb.png, NNNNNN_mask.png (lavender = 255\n"
-                "from the exact labels), NNNNNN_depth.png (16-bit mm) and index.jsonl with each frame's\n"
-                "conditions (lighting, growth_stage, weeds, world), at robot-like poses in the corridors,\n"
+                "from the exact labels), NNNNNN_depth.png (16-bit mm), index.jsonl with each frame's\n"
+                "conditions (lighting, growth_stage, weeds, world) and dataset.json (this command and its\n"
+                "seed, which model cards name), at robot-like poses in the corridors,\n"
                 "with randomised growth stage, flower colour, soil colour, weeds, sun and clouds, camera\n"
                 "height and pitch, and sensor noise. Frames cycle through the worlds, one field (and\n"
                 "one randomisation) per --frames-per-field frames.")
@@ -141,7 +143,7 @@ int cmd_dataset(const Argv& argv) {
   for (const auto& w : worlds) field::load_world(w);  // every world checked before any work
 
   const std::filesystem::path dir = *out;
-  std::filesystem::create_directories(dir);
+  io::create_output_folder(dir, "--out " + dir.string());
   const Rng root(seed);
   std::string index;
   for (int first = 0, field_number = 0; first < frames; first += per_field, ++field_number) {
@@ -158,7 +160,8 @@ int cmd_dataset(const Argv& argv) {
       spec = field::load_world(world, fallback);
     }
     const std::filesystem::path beside = std::filesystem::path(world).parent_path() / ".." / "assets";
-    const field::Field f = field::generate_field(spec, field_seed, std::filesystem::exists(beside) ? beside : "assets");
+    std::error_code ec;
+    const field::Field f = field::generate_field(spec, field_seed, std::filesystem::exists(beside, ec) ? beside : "assets");
     render::Renderer renderer(f, render::load_model_meshes(f));
     for (int i = first; i < std::min(frames, first + per_field); ++i) {
       Rng rng = root.stream("frame " + std::to_string(i));
@@ -192,6 +195,15 @@ int cmd_dataset(const Argv& argv) {
     std::cerr << "dataset: " << std::min(frames, first + per_field) << "/" << frames << " frames (" << spec.name
               << ", " << spec.plants.growth_stage << ", weeds " << draw.weeds << ")\n";
   }
+  // How the folder was made, for model cards: the command without the
+  // folder's own path (see include/lavender/nn/dataset.h).
+  std::string command = "lavender dataset";
+  for (const auto& w : worlds) command += " --worlds " + w;
+  command += " --frames " + std::to_string(frames) + " --seed " + std::to_string(seed);
+  if (args->value("--frames-per-field")) command += " --frames-per-field " + std::to_string(per_field);
+  if (const auto l = args->value("--lighting")) command += " --lighting " + *l;
+  command += " --out DIR";
+  io::write_file_atomic(dir / nn::kProvenanceFile, nlohmann::json{{"command", command}, {"seed", seed}}.dump(2) + "\n");
   // The index last and atomically: a folder with an index is complete.
   io::write_file_atomic(dir / nn::kIndexFile, index);
   std::cout << "wrote " << frames << " frames to " << dir.string() << "\n";

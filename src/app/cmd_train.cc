@@ -53,7 +53,8 @@ int cmd_train(const Argv& argv) {
                 "Trains the MobileNetV3 + LR-ASPP segmentation network from scratch on a dataset\n"
                 "folder (NNNNNN_rgb.png + NNNNNN_mask.png, see include/lavender/nn/dataset.h).\n"
                 "Writes MODEL (the best epoch by validation IoU), MODEL.ckpt (the last epoch, for\n"
-                "--resume) and MODEL.json (parameters as used and the per-epoch history).")
+                "--resume) and MODEL.json, the model card (the dataset's command and seed from its\n"
+                "dataset.json, parameters as used and the per-epoch history).")
           .option("--data", "DIR", "dataset folder (required)")
           .option("--out", "MODEL", "weights file to write (required)")
           .option("--arch", "large|small", "backbone (default large)")
@@ -72,7 +73,7 @@ int cmd_train(const Argv& argv) {
   if (!data) throw InputError("lavender train: --data DIR is required");
   if (!out) throw InputError("lavender train: --out MODEL is required");
 
-  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"))
+  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"), "config file")
                                                  : config::from_string("{}", "(defaults)");
   // The named options are overrides like --set, so one set of rules checks them.
   for (const auto& [option, key] : {std::pair{"--arch", "model.arch"}, {"--epochs", "epochs"}, {"--lr", "lr"},

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "lavender/common/error.h"
+#include "lavender/io/files.h"
 #include "lavender/io/images.h"
 
 namespace lavender::nn {
@@ -20,6 +21,18 @@ constexpr std::string_view kRgbSuffix = "_rgb.png";
 std::string condition_text(const nlohmann::json& v) {
   return v.is_string() ? v.get<std::string>() : v.dump();
 }
+
+// dataset.json: how lavender dataset made the folder (dataset.h).
+void read_provenance(const fs::path& file, Dataset& data) {
+  const nlohmann::json j = nlohmann::json::parse(io::read_file(file, "JSON file"), nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("command") || !j["command"].is_string() || !j.contains("seed") ||
+      !j["seed"].is_number_unsigned()) {
+    throw InputError(file.string() + ": must be {\"command\": string, \"seed\": non-negative integer}");
+  }
+  data.command = j["command"].get<std::string>();
+  data.seed = j["seed"].get<std::uint64_t>();
+}
+
 }  // namespace
 
 std::string frame_id(int index) {
@@ -33,8 +46,7 @@ fs::path mask_path(const fs::path& dir, const std::string& id) { return dir / (i
 fs::path depth_path(const fs::path& dir, const std::string& id) { return dir / (id + "_depth.png"); }
 
 Dataset scan_dataset(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": dataset folder not found");
+  io::check_input_folder(dir, "dataset folder");
   Dataset data;
   data.dir = dir;
   for (const auto& entry : fs::directory_iterator(dir)) {
@@ -51,10 +63,11 @@ Dataset scan_dataset(const fs::path& dir) {
   if (data.frames.empty()) throw InputError(dir.string() + ": no frames (NNNNNN_rgb.png + NNNNNN_mask.png)");
   std::sort(data.frames.begin(), data.frames.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
 
+  std::error_code ec;
+  if (fs::exists(dir / kProvenanceFile, ec)) read_provenance(dir / kProvenanceFile, data);
   const fs::path index = dir / kIndexFile;
-  if (!fs::exists(index)) return data;
-  std::ifstream in(index);
-  if (!in) throw InputError(index.string() + ": cannot be read");
+  if (!fs::exists(index, ec)) return data;
+  std::istringstream in(io::read_file(index, "frame index"));
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;

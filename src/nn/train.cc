@@ -93,25 +93,20 @@ void save_checkpoint(const fs::path& file, const SegmentationModel& model, torch
   archive.write("model", model_archive);
   optimizer.save(optimizer_archive);
   archive.write("optimizer", optimizer_archive);
-  const fs::path tmp = file.string() + ".tmp";
-  archive.save_to(tmp.string());
-  fs::rename(tmp, file);
+  save_archive(archive, file);
 }
 
 Checkpoint load_checkpoint(const fs::path& file, SegmentationModel& model, torch::optim::Adam& optimizer,
                            const TrainParams& params) {
   const std::string name = file.string();
   torch::serialize::InputArchive archive, model_archive, optimizer_archive;
-  try {
-    archive.load_from(name);
-  } catch (const std::exception&) {
-    throw InputError(name + ": not a readable checkpoint (corrupt or truncated?)");
-  }
+  load_archive(archive, file, "checkpoint");
   c10::IValue format, saved_params, epoch, best_epoch, best_iou, history;
   if (!archive.try_read("format", format) || !format.isString() || format.toStringRef() != kCheckpointFormat ||
-      !archive.try_read("params", saved_params) || !archive.try_read("epoch", epoch) ||
-      !archive.try_read("best_epoch", best_epoch) || !archive.try_read("best_val_iou", best_iou) ||
-      !archive.try_read("history", history) || !archive.try_read("model", model_archive) ||
+      !archive.try_read("params", saved_params) || !saved_params.isString() || !archive.try_read("epoch", epoch) ||
+      !epoch.isInt() || !archive.try_read("best_epoch", best_epoch) || !best_epoch.isInt() ||
+      !archive.try_read("best_val_iou", best_iou) || !best_iou.isDouble() || !archive.try_read("history", history) ||
+      !history.isString() || !archive.try_read("model", model_archive) ||
       !archive.try_read("optimizer", optimizer_archive)) {
     throw InputError(name + ": not a lavender training checkpoint");
   }
@@ -129,14 +124,22 @@ Checkpoint load_checkpoint(const fs::path& file, SegmentationModel& model, torch
   c.epoch = static_cast<int>(epoch.toInt());
   c.result.best_epoch = static_cast<int>(best_epoch.toInt());
   c.result.best_val_iou = best_iou.toDouble();
-  for (const auto& e : nlohmann::json::parse(history.toStringRef())) {
-    c.result.history.push_back({e["epoch"].get<int>(), e["train_loss"].get<double>(), e["val_iou"].get<double>()});
+  try {
+    for (const auto& e : nlohmann::json::parse(history.toStringRef())) {
+      c.result.history.push_back({e.at("epoch").get<int>(), e.at("train_loss").get<double>(), e.at("val_iou").get<double>()});
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(name + ": history: not the list a checkpoint holds (" + e.what() + ")");
   }
   return c;
 }
 
-void write_log(const fs::path& out_model, const fs::path& data_dir, const TrainParams& params, const TrainResult& r) {
-  nlohmann::json j = {{"data", data_dir.string()},
+// The model card. The data is named by how it was made (the command and seed
+// of lavender dataset, from its dataset.json), never by where it lay: a path
+// of the training machine tells nobody else anything.
+void write_log(const fs::path& out_model, const Dataset& data, const TrainParams& params, const TrainResult& r) {
+  const auto or_null = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  nlohmann::json j = {{"dataset", {{"command", or_null(data.command)}, {"seed", or_null(data.seed)}}},
                       {"params", config::to_json(params)},
                       {"train_frames", r.train_frames},
                       {"val_frames", r.val_frames},
@@ -152,6 +155,9 @@ fs::path checkpoint_path(const fs::path& out_model) { return out_model.string() 
 
 TrainResult train(const fs::path& data_dir, const fs::path& out_model, const TrainParams& params,
                   const TrainOptions& options, const ProgressFn& progress) {
+  if (std::error_code ec; fs::is_directory(out_model, ec)) {
+    throw InputError(out_model.string() + ": is a folder, not a model file");
+  }
   const Dataset data = scan_dataset(data_dir);
   const int n = static_cast<int>(data.frames.size());
   if (n < 2) throw InputError(data_dir.string() + ": training needs at least 2 frames (one held out), found 1");
@@ -167,8 +173,9 @@ TrainResult train(const fs::path& data_dir, const fs::path& out_model, const Tra
 
   Checkpoint state;
   const fs::path ckpt = checkpoint_path(out_model);
-  if (options.resume && fs::exists(ckpt)) state = load_checkpoint(ckpt, model, optimizer, params);
-  if (out_model.has_parent_path()) fs::create_directories(out_model.parent_path());
+  if (std::error_code ec; options.resume && fs::exists(ckpt, ec)) state = load_checkpoint(ckpt, model, optimizer, params);
+  // Only now, with the data read: bad input leaves nothing behind.
+  if (out_model.has_parent_path()) io::create_output_folder(out_model.parent_path(), out_model.parent_path().string());
 
   TrainResult& result = state.result;
   result.train_frames = static_cast<int>(split.train.size());
@@ -228,7 +235,7 @@ TrainResult train(const fs::path& data_dir, const fs::path& out_model, const Tra
     }
     state.epoch = epoch;
     save_checkpoint(ckpt, model, optimizer, params, state);
-    write_log(out_model, data_dir, params, result);
+    write_log(out_model, data, params, result);
     p.epoch_done = true, p.val_iou = iou;
     p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (progress) progress(p);

@@ -3,10 +3,12 @@
 #include <iterator>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli.h"
 #include "lavender/io/images.h"
 #include "lavender/nn/dataset.h"
+#include "toy_data.h"
 
 namespace lavender::nn {
 namespace {
@@ -35,9 +37,11 @@ TEST(DatasetCli, IsAFunctionOfItsSeedInTheSharedLayout) {
     EXPECT_EQ(bytes(e.path()), bytes(dir / "b" / e.path().filename())) << e.path();
     ++files;
   }
-  EXPECT_EQ(files, 6 * 3 + 1);  // rgb, mask, depth per frame, and the index
+  EXPECT_EQ(files, 6 * 3 + 2);  // rgb, mask, depth per frame, the index and dataset.json
 
   const Dataset data = scan_dataset(dir / "a");
+  EXPECT_EQ(data.command, "lavender dataset --worlds " + kSmoke + " --frames 6 --seed 4 --frames-per-field 3 --out DIR");
+  EXPECT_EQ(data.seed, 4u);
   ASSERT_EQ(data.frames.size(), 6u);
   int with_crop = 0;
   for (const auto& f : data.frames) {
@@ -58,6 +62,11 @@ TEST(DatasetCli, TrainAndEvaluateOnIt) {
                                     " --arch small --epochs 1 --batch 3 --set input_size=64");
   ASSERT_EQ(trained.status, 0) << trained.err;
   EXPECT_NE(trained.err.find("epoch 1/1"), std::string::npos) << trained.err;  // plain progress lines: not a tty
+  // The model card names the data by how it was made, not by where it lay.
+  const auto card = nlohmann::json::parse(bytes(model + ".json"));
+  EXPECT_FALSE(card.contains("data"));
+  EXPECT_EQ(card["dataset"]["seed"], 4);
+  EXPECT_EQ(card["dataset"]["command"], "lavender dataset --worlds " + kSmoke + " --frames 6 --seed 4 --frames-per-field 3 --out DIR");
   const auto eval = run_lavender("eval-seg --model " + model + " --data " + (dir / "data").string() + " --out " +
                                  (dir / "eval").string() + " --pictures 2");
   ASSERT_EQ(eval.status, 0) << eval.err;
@@ -80,6 +89,37 @@ TEST(DatasetCli, BadInputExitsTwoNamingTheProblem) {
   const auto model = run_lavender("eval-seg --model " + (dir / "none.pt").string() + " --data " + (dir / "x").string());
   EXPECT_EQ(model.status, 2);
   EXPECT_NE(model.err.find("none.pt"), std::string::npos) << model.err;
+}
+
+// Every row: exit status 2, the path and the rule in the message, no
+// "internal error", nothing written where the output would go.
+void expect_bad(const std::string& args, const std::string& message) {
+  const auto r = run_lavender(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+}
+
+TEST(DatasetCli, FilesAndFoldersThatCannotBeUsedExitTwo) {
+  ScratchDir dir("nn_files_cli");
+  const std::string d = dir.path().string();
+  std::ofstream(dir / "garbage.pt") << "this is not a model";
+  std::ofstream(dir / "empty.pt").close();
+  std::filesystem::create_directories(dir / "empty_data");
+  testing::write_toy_dataset(dir / "data", 4, 32, 1);
+  const std::string data = " --data " + (dir / "data").string();
+
+  expect_bad("eval-seg --model " + d + "/garbage.pt" + data, d + "/garbage.pt: not a readable model file");
+  expect_bad("eval-seg --model " + d + "/empty.pt" + data, d + "/empty.pt: the file is empty");
+  expect_bad("eval-seg --model " + d + data, d + ": is a folder, not a model file");
+  expect_bad("train --data " + d + "/empty_data --out " + d + "/m.pt --epochs 1", d + "/empty_data: the folder is empty");
+  expect_bad("train --out " + d + "/m.pt --epochs 1 --data " + d + "/garbage.pt", d + "/garbage.pt: is a file, not a dataset folder");
+  expect_bad("train" + data + " --out " + d + "/data --epochs 1", d + "/data: is a folder, not a model file");
+  expect_bad("train" + data + " --out /proc/x/m.pt --epochs 1 --set input_size=32",
+             "/proc/x: cannot create the folder (No such file or directory)");
+  expect_bad("dataset --worlds " + kSmoke + " --frames 1 --out /proc/x", "--out /proc/x: cannot create the folder");
+  expect_bad("dataset --worlds " + d + " --frames 1 --out " + d + "/out", d + ": is a folder, not a world file");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace

@@ -47,9 +47,22 @@ TEST(Dataset, ScansFramesInIdOrderWithConditions) {
   EXPECT_LE(hi, 1.0);
 }
 
+TEST(Dataset, HowItWasMadeComesFromDatasetJson) {
+  const auto dir = fresh_dir("dataset_provenance");
+  testing::write_toy_dataset(dir, 2, 16, 1);
+  EXPECT_FALSE(scan_dataset(dir).command);
+  std::ofstream(dir / kProvenanceFile) << "{\"command\": \"lavender dataset --frames 2 --seed 5 --out DIR\", \"seed\": 5}";
+  const Dataset data = scan_dataset(dir);
+  EXPECT_EQ(data.command, "lavender dataset --frames 2 --seed 5 --out DIR");
+  EXPECT_EQ(data.seed, 5u);
+}
+
 TEST(Dataset, ErrorsNameTheFolderOrFile) {
   const auto dir = fresh_dir("dataset_errors");
-  EXPECT_NE(error_of(dir / "absent").find("absent"), std::string::npos);
+  EXPECT_EQ(error_of(dir / "absent"), (dir / "absent").string() + ": no such folder");
+  EXPECT_EQ(error_of(dir), dir.string() + ": the folder is empty");
+  std::ofstream(dir / "notes.txt") << "x";
+  EXPECT_EQ(error_of(dir / "notes.txt"), (dir / "notes.txt").string() + ": is a file, not a dataset folder");
   EXPECT_NE(error_of(dir).find("no frames"), std::string::npos);
 
   testing::write_toy_dataset(dir, 2, 16, 1);
@@ -63,7 +76,13 @@ TEST(Dataset, ErrorsNameTheFolderOrFile) {
   EXPECT_NE(error_of(dir).find("index.jsonl:2:"), std::string::npos) << error_of(dir);
   std::ofstream(dir / kIndexFile) << "{\"frame\": \"000000\", \"conditions\": {\"a\": [1]}}\n";
   EXPECT_NE(error_of(dir).find("conditions.a"), std::string::npos) << error_of(dir);
+  std::ofstream(dir / kIndexFile).close();
+  EXPECT_EQ(error_of(dir), (dir / kIndexFile).string() + ": the file is empty");
   std::filesystem::remove(dir / kIndexFile);
+  std::ofstream(dir / kProvenanceFile) << "{\"command\": \"lavender dataset\"}";
+  EXPECT_NE(error_of(dir).find("dataset.json: must be {\"command\": string, \"seed\": non-negative integer}"),
+            std::string::npos) << error_of(dir);
+  std::filesystem::remove(dir / kProvenanceFile);
 
   io::write_gray(mask_path(dir, "000001"), cv::Mat::zeros(8, 8, CV_8U));
   const Dataset data = scan_dataset(dir);

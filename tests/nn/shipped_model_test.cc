@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli.h"
 
@@ -33,7 +34,34 @@ TEST_P(ShippedModel, SegmentsHeldOutFramesWell) {
   EXPECT_GT(iou, 0.8) << r.out;
 }
 
-INSTANTIATE_TEST_SUITE_P(LargeAndSmall, ShippedModel, ::testing::Values("large", "small"));
+// Every string anywhere in `j`.
+void strings_in(const nlohmann::json& j, std::vector<std::string>& out) {
+  if (j.is_string()) out.push_back(j.get<std::string>());
+  if (j.is_structured()) {
+    for (const auto& item : j) strings_in(item, out);
+  }
+}
+
+// The card names its data by the command and seed that made it, never by a
+// path of the machine that trained the model.
+TEST_P(ShippedModel, CardNamesTheDataByCommandAndSeedNotByPath) {
+  const std::string card_file = std::string(LAVENDER_SOURCE_DIR) + "/assets/models/lavender_" + GetParam() + ".json";
+  const nlohmann::json card = nlohmann::json::parse(testing::read_text(card_file));
+  EXPECT_FALSE(card.contains("data"));
+  const std::string command = card.at("dataset").at("command");
+  const std::uint64_t seed = card.at("dataset").at("seed");
+  EXPECT_EQ(command.rfind("lavender dataset --worlds ", 0), 0u) << command;
+  EXPECT_NE(command.find(" --seed " + std::to_string(seed) + " "), std::string::npos) << command;
+  std::vector<std::string> strings;
+  strings_in(card, strings);
+  for (const auto& s : strings) {
+    EXPECT_FALSE(!s.empty() && s.front() == '/') << s;
+    EXPECT_EQ(s.find(" /"), std::string::npos) << s;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LargeAndSmall, ShippedModel, ::testing::Values("large", "small"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace lavender

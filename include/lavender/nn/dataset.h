@@ -11,12 +11,17 @@
 //     on a line (poses, seeds, world names...) are the generator's and ignored here.
 //     Evaluation reports metrics per condition name and value. A frame absent
 //     from the index simply has no conditions.
+//   DIR/dataset.json      optional; how the folder was made, as lavender dataset
+//       writes it: {"command": "lavender dataset --worlds ... --seed 2026 --out DIR",
+//       "seed": 2026}. Model cards name their data by it (see train.h).
 //
 // Frames are ordered by id. Anything else in DIR is ignored.
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,7 +37,9 @@ struct FrameRecord {
 
 struct Dataset {
   std::filesystem::path dir;
-  std::vector<FrameRecord> frames;  // sorted by id
+  std::vector<FrameRecord> frames;     // sorted by id
+  std::optional<std::string> command;  // from dataset.json, if there is one
+  std::optional<std::uint64_t> seed;   // from dataset.json, if there is one
 };
 
 // File names of frame `index` in `dir` ("000123_rgb.png" ...), for writers.
@@ -41,10 +48,12 @@ std::filesystem::path rgb_path(const std::filesystem::path& dir, const std::stri
 std::filesystem::path mask_path(const std::filesystem::path& dir, const std::string& id);
 std::filesystem::path depth_path(const std::filesystem::path& dir, const std::string& id);
 inline constexpr const char* kIndexFile = "index.jsonl";
+inline constexpr const char* kProvenanceFile = "dataset.json";
 
 // Lists and checks a dataset folder: throws InputError naming the folder or
-// file when the folder is missing or has no frames, a frame lacks its mask,
-// or an index line is malformed or names an unknown frame.
+// file when the folder is missing, empty or has no frames, a frame lacks its
+// mask, the index is empty, an index line is malformed or names an unknown
+// frame, or dataset.json is not {"command": string, "seed": integer}.
 Dataset scan_dataset(const std::filesystem::path& dir);
 
 // A frame's images, resized to `size` x `size` if they differ (area

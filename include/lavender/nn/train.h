@@ -83,8 +83,10 @@ struct TrainOptions {
 
 // Trains and writes `out_model` (the weights of the epoch with the best
 // validation IoU), `<out_model>.ckpt` (the last epoch, with the optimizer's
-// state, for resuming) and `<out_model>.json` (params as used and the history).
-// Throws InputError for a bad dataset or a checkpoint that does not match.
+// state, for resuming) and `<out_model>.json`, the model card: the dataset's
+// command and seed (from its dataset.json; null for a folder without one),
+// params as used and the history. Throws InputError for a bad dataset, an
+// output that cannot be written, or a checkpoint that does not match.
 TrainResult train(const std::filesystem::path& data_dir, const std::filesystem::path& out_model,
                   const TrainParams& params, const TrainOptions& options = {},
                   const ProgressFn& progress = {});
