@@ -23,7 +23,10 @@ function(lavender_test name)
     LAVENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LAVENDER_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/testdata"
     LAVENDER_BINARY="$<TARGET_FILE:lavender>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+  # Every TEST_P names its cases (a name generator), so CTest takes GoogleTest's
+  # names as they are: NO_PRETTY_VALUES keeps the printed parameter (a path
+  # of this machine, a struct's bytes) out of the test's name.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
     PROPERTIES ENVIRONMENT "EGL_LOG_LEVEL=fatal")
 endfunction()
 

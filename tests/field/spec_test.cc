@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -11,9 +12,18 @@ namespace {
 
 using test::input_error;
 
+// A folder of the running test's own: ctest runs the cases as parallel
+// processes, which must not clear each other's files.
+std::filesystem::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string("spec_") + info->test_suite_name() + "_" + info->name();
+  std::replace(name.begin(), name.end(), '/', '_');
+  return test::temp_dir(name);
+}
+
 // Writes `text` as a world file and returns the error loading it gives.
 std::string error_for(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const auto file = test::temp_dir("spec") / "bad.yaml";
+  const auto file = test_dir() / "bad.yaml";
   std::ofstream(file) << text;
   return input_error([&] { load_world(file, overrides); });
 }
@@ -104,12 +114,12 @@ TEST(WorldSpec, MissingFileNamesIt) {
 TEST(WorldSpec, AnEmptyFileIsNoWorld) {
   // An empty document is not "all defaults" (that is `{}`): a file that came
   // out empty is a mistake to report.
-  EXPECT_EQ(error_for(""), test::temp_dir("spec").string() + "/bad.yaml: the file is empty");
+  EXPECT_EQ(error_for(""), (test_dir() / "bad.yaml").string() + ": the file is empty");
   EXPECT_NE(error_for("# rows: {count: 3}\n\n").find("bad.yaml: the file is empty"), std::string::npos);
 }
 
 TEST(WorldSpec, AFolderIsNoWorld) {
-  const auto dir = test::temp_dir("spec_folder");
+  const auto dir = test_dir();
   EXPECT_EQ(input_error([&] { load_world(dir); }), dir.string() + ": is a folder, not a world file");
 }
 
