@@ -31,8 +31,6 @@ std::uint64_t parse_seed(const std::string& text) {
   throw InputError("--seed: must be a non-negative integer, got " + text);
 }
 
-// The assets beside the world's folder (worlds/../assets), else ./assets.
-
 }  // namespace
 
 int cmd_field(const Argv& argv) {
@@ -56,6 +54,7 @@ int cmd_field(const Argv& argv) {
   const field::Field f = field::generate_field(spec, seed, catalog);
 
   const std::filesystem::path dir = *out;
+  io::create_output_folder(dir, "--out " + dir.string());
   io::write_file_atomic(dir / "field.json", field::field_json_text(f, assets, config::to_json(spec)));
   io::write_bgr(dir / "field.png", field::draw_top_view(f));
 

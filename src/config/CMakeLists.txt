@@ -1,6 +1,7 @@
 lavender_module(config
   SOURCES document.cc rules.cc visit.cc search_path.cc
-  DEPS lavender_common yaml-cpp nlohmann_json::nlohmann_json)
+  DEPS lavender_common yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE_DEPS lavender_io)
 # The search path's two fixed places: the tree this program was built from
 # (used only by a program inside this build folder) and the installed share
 # folder, relative to <prefix>/bin.

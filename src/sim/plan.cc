@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
 #include "lavender/field/spec.h"
+#include "lavender/physics/urdf_model.h"
 
 namespace lavender::sim {
 namespace {
@@ -104,7 +106,18 @@ void find_run_files(ScenarioParams& p, const config::Document& doc, const std::f
   }
 }
 
-// Checks what only the world can tell: that it loads and has the corridor.
+
+// The segmenters a closed-loop run can feed: it renders its frames, so it has
+// no recorded masks (`mask` is for lavender replay).
+const std::vector<std::string> kRunSegmenters{"oracle", "colour", "nn"};
+
+// What only the files can tell, each file read once: that the world loads and
+// has the corridor, and that the URDF is a robot the physics can drive.
+struct FileChecks {
+  std::map<std::string, int> corridor_counts;  // by world file and overrides
+  std::set<std::string> urdfs;                 // loaded and found good
+};
+
 void check_world(const ScenarioParams& p, const RunPlan& run, const std::string& file,
                  std::map<std::string, int>& corridor_counts) {
   std::string key = p.world.file + "|";
@@ -120,6 +133,34 @@ void check_world(const ScenarioParams& p, const RunPlan& run, const std::string&
   }
 }
 
+// The URDF parsed into the robot model (values and meshes checked there), so a
+// bad robot stops the plan instead of failing every run.
+// `origin` names where the key was set: the file, `--set`, or a run's set list.
+void check_robot(const ScenarioParams& p, const std::string& origin, std::set<std::string>& urdfs) {
+  if (urdfs.count(p.robot.urdf) != 0) return;
+  try {
+    physics::load_urdf(p.robot.urdf);
+  } catch (const InputError& e) {
+    throw InputError(origin + ": robot.urdf: " + e.what());
+  }
+  urdfs.insert(p.robot.urdf);
+}
+
+void check_segmenter(const ScenarioParams& p, const std::string& origin) {
+  const std::string& s = p.perception.segmenter;
+  if (std::find(kRunSegmenters.begin(), kRunSegmenters.end(), s) != kRunSegmenters.end()) return;
+  std::string allowed;
+  for (const auto& k : kRunSegmenters) allowed += (allowed.empty() ? "" : ", ") + k;
+  throw InputError(origin + ": perception.segmenter: must be one of " + allowed + " for lavender run, got " + s +
+                   (s == "mask" ? " (recorded masks exist only for lavender replay)" : ""));
+}
+
+void check_files(const config::Document& doc, const RunPlan& run, const std::string& file, FileChecks& checks) {
+  check_segmenter(run.params, doc.origin_of("perception.segmenter"));
+  check_world(run.params, run, file, checks.corridor_counts);
+  check_robot(run.params, doc.origin_of("robot.urdf"), checks.urdfs);
+}
+
 }  // namespace
 
 std::size_t Plan::run_count() const {
@@ -129,7 +170,7 @@ std::size_t Plan::run_count() const {
 }
 
 Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets) {
-  config::Document base = config::load_file(scenario_file);
+  config::Document base = config::load_file(scenario_file, "scenario file");
   for (const auto& set : cli_sets) apply_scenario_override(base, set, "--set");
   const auto scenario = config::read_document<ScenarioParams>(base);
   const std::string file = scenario_file.string();
@@ -147,7 +188,7 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
     for (int i = 0; i < scenario.runs.count; ++i) entries.push_back({scenario.runs.seed + static_cast<std::uint64_t>(i), "", -1, {}});
   }
 
-  std::map<std::string, int> corridor_counts;
+  FileChecks checks;
   const auto variants = sweep_variants(scenario.sweep);
   for (std::size_t v = 0; v < variants.size(); ++v) {
     Variant variant;
@@ -181,7 +222,7 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
       run.config_used = config::to_json(run.params);
       run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
       find_run_files(run.params, doc, config::folder_of(scenario_file));
-      check_world(run.params, run, file, corridor_counts);
+      check_files(doc, run, file, checks);
       variant.runs.push_back(std::move(run));
     }
     plan.variants.push_back(std::move(variant));
