@@ -11,6 +11,23 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(LAVENDER_BUILD_TESTS "Build the tests" ON)
 option(LAVENDER_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The loaders' libFuzzer targets (tests/fuzz/README.md): a build of its own
+# (build-fuzz/, clang) with ASan + UBSan on every library and only the
+# libraries and fuzz targets, no program, tests or benchmarks.
+option(LAVENDER_FUZZ "Build only the fuzz targets, sanitized (needs clang)" OFF)
+if(LAVENDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LAVENDER_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  set(LAVENDER_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(LAVENDER_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
+  # fuzzer-no-link: coverage for libFuzzer in the libraries; the targets link
+  # the fuzzer itself. UB aborts, so that the fuzzer counts it as a crash.
+  set(LAVENDER_SANITIZERS address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,${LAVENDER_SANITIZERS} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${LAVENDER_SANITIZERS})
+endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -35,6 +52,11 @@ foreach(module IN LISTS LAVENDER_MODULES)
     add_subdirectory(src/${module})
   endif()
 endforeach()
+if(LAVENDER_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(src/app)
 add_subdirectory(tools)
 

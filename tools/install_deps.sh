@@ -19,6 +19,7 @@ packages=(
   nlohmann-json3-dev                 # JSON output
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks
+  clang libclang-rt-14-dev           # fuzz targets: clang 14 with libFuzzer, ASan and UBSan (tools/fuzz.sh)
 )
 
 SUDO=""

@@ -43,7 +43,11 @@ void check_known(const Document& doc, const YAML::Node& node, const std::string&
                  const std::set<std::string>& used) {
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      // A YAML key may itself be a map or a list ("? [a, b]: 1"); ours are names.
+      if (!kv.first.IsScalar()) {
+        fail_at(doc, path.empty() ? "the top level" : path, "keys must be names", describe(kv.first));
+      }
+      const std::string key = kv.first.Scalar();
       const std::string child = join_path(path, key);
       if (used.count(child) == 0) {
         std::string known;

@@ -1,11 +1,15 @@
 #include "lavender/mesh/mesh.h"
 
+#include <cctype>
+
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include "lavender/common/error.h"
+#include "lavender/io/files.h"
+#include "ply_layout.h"
 
 namespace lavender::mesh {
 
@@ -64,6 +68,9 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such mesh file");
   if (!(options.scale > 0)) throw InputError(name + ": mesh scale must be > 0");
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".ply") check_ply_layout(io::read_file(file), name);
   Assimp::Importer importer;
   // Smooth normals with joined vertices: flat normals would split every
   // vertex (FINDINGS.md: 3x the vertices). Lines and points are dropped.
@@ -71,9 +78,12 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   // Assimp turns a Z_UP Collada file into its own y-up convention; the
   // project is z-up (REP-103), so keep the file's axes as they are.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  // ValidateDataStructure runs first: the importers pass on out-of-range
+  // face indices of a malformed file, which the other steps would follow
+  // out of bounds (found by tests/fuzz/).
   const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_SortByPType | aiProcess_FindDegenerates);
+      name, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                aiProcess_GenSmoothNormals | aiProcess_SortByPType | aiProcess_FindDegenerates);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(name + ": cannot be read as a mesh (" + importer.GetErrorString() + ")");
   }

@@ -107,6 +107,12 @@ TEST(Config, UnknownKeysAreErrors) {
   EXPECT_THAT(error_of("inner: {gain: 1, gian: 2}\n"), HasSubstr("w.yaml: inner.gian: unknown key (known here: gain, range)"));
 }
 
+// YAML allows a map or a list as a key (found by tests/fuzz/).
+TEST(Config, KeysThatAreNotNamesAreErrors) {
+  EXPECT_EQ(error_of("inner:\n  ? [gain]\n  : 1\n"), "w.yaml: inner: keys must be names, got a list");
+  EXPECT_EQ(error_of("? {count: 1}\n: 2\n"), "w.yaml: the top level: keys must be names, got a map");
+}
+
 TEST(Config, OverridesAreValidatedTheSameWayAndNamed) {
   Document doc = from_string("count: 2\n", "w.yaml");
   apply_overrides(doc, {"count=9", "inner.gain=0.5", "inner.range=[2, 3]"});

@@ -82,6 +82,40 @@ TEST(LoadMesh, BadFilesAreInputErrorsNamingTheFile) {
   }
 }
 
+// Layouts that assimp's PLY importer would follow out of bounds (found by
+// tests/fuzz/): each must be an InputError naming the file and the problem.
+TEST(LoadMesh, MalformedPlyLayoutsAreInputErrors) {
+  const fs::path dir = temp_dir("ply_layout");
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\n";
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  const std::pair<const char*, std::string> cases[] = {
+      {"element 'vertex' declared twice", header + "element vertex 3\nproperty float x\n" + faces + vertices + "3 0 1 2\n"},
+      {"vertex index 3 outside 0..2", header + faces + vertices + "3 0 1 3\n"},
+      {"the file ends before it", header + faces + vertices},
+      {"too few values", header + faces + "0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      {"face needs exactly one vertex_indices list", header + "element face 1\nproperty uchar flags\nend_header\n" + vertices + "1\n"},
+      {"the file ends inside it", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                                  "property float y\nproperty float z\nend_header\n" + std::string(20, '\0')},
+  };
+  for (const auto& [why, text] : cases) {
+    SCOPED_TRACE(why);
+    const fs::path file = dir / "bad.ply";
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+    try {
+      load_mesh(file);
+      ADD_FAILURE() << "loaded";
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+      EXPECT_NE(message.find(why), std::string::npos) << message;
+    }
+  }
+  std::ofstream(dir / "good.ply", std::ios::trunc) << header + faces + vertices + "3 0 1 2\n";
+  EXPECT_EQ(load_mesh(dir / "good.ply").triangle_count(), 1u);
+}
+
 TEST(Assets, EveryMeshLoadsWithinItsTriangleBudget) {
   int files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(kAssets)) {

@@ -1,0 +1,38 @@
+# libFuzzer targets for the loaders (built only with -DLAVENDER_FUZZ=ON, see
+# README.md). Each links the library whose entry point it feeds; CTest runs
+# each for a short time (label `fuzz`) on a copy of its seed corpus.
+add_library(lavender_fuzz_input STATIC fuzz_input.cc)
+target_link_libraries(lavender_fuzz_input PUBLIC lavender_common)
+
+set(LAVENDER_FUZZ_SECONDS 20 CACHE STRING "How long CTest runs each fuzz target")
+
+function(lavender_fuzz name)
+  cmake_parse_arguments(F "" "" "DEPS" ${ARGN})
+  add_executable(${name}_fuzz ${name}_fuzz.cc)
+  target_link_libraries(${name}_fuzz PRIVATE lavender_fuzz_input ${F_DEPS})
+  target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name}_fuzz PRIVATE LAVENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME fuzz_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:${name}_fuzz>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+                   ${LAVENDER_FUZZ_SECONDS})
+  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+endfunction()
+
+# Everything that includes torch's headers needs torch_with_clang.h (see there).
+set(torch_with_clang -D_GLIBCXX20_CONSTEXPR= -include ${CMAKE_CURRENT_SOURCE_DIR}/torch_with_clang.h)
+target_compile_options(lavender_nn PRIVATE ${torch_with_clang})
+
+# The model target's seeds (see make_model_seeds.cc); not part of `all`.
+find_package(Torch REQUIRED)
+add_executable(make_model_seeds EXCLUDE_FROM_ALL make_model_seeds.cc)
+target_link_libraries(make_model_seeds PRIVATE ${TORCH_LIBRARIES})
+target_compile_options(make_model_seeds PRIVATE ${torch_with_clang})
+
+lavender_fuzz(world DEPS lavender_field)
+lavender_fuzz(scenario DEPS lavender_sim)
+lavender_fuzz(urdf DEPS lavender_physics)
+lavender_fuzz(mesh DEPS lavender_mesh)
+lavender_fuzz(replay DEPS lavender_replay)
+lavender_fuzz(model DEPS lavender_nn)
+lavender_fuzz(regress DEPS lavender_sim)

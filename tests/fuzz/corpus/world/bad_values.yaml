@@ -1,0 +1,4 @@
+rows:
+  count: 1
+  pitch_m: -1
+unknown_key: 3

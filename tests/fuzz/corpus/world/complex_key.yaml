@@ -1,0 +1,2 @@
+rows:
+ ? count: 14צה gth-1

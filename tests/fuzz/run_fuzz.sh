@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# run_fuzz.sh BINARY SEED_CORPUS WORK SECONDS [LIBFUZZER_FLAGS...]
+# Runs one fuzz target for SECONDS on a copy of its seed corpus in WORK
+# (the source tree is never written), and prints the executions, the rate,
+# the corpus size and the findings. Exit status 0 only without a finding.
+# A finding's input is kept in WORK/findings/ (crash-*, timeout-*, leak-*,
+# oom-*); add it to the seed corpus once it is fixed.
+set -euo pipefail
+binary=$1 seeds=$2 work=$3 seconds=$4
+shift 4
+name=$(basename "$binary")
+rm -rf "$work"
+mkdir -p "$work/corpus" "$work/findings"
+cp -r "$seeds"/. "$work/corpus/"
+status=0
+# -timeout: an input that takes this long is a hang; -rss_limit_mb: libtorch's
+# arenas and a sanitized build need more than the default 2 GiB.
+"$binary" "$work/corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+  -artifact_prefix="$work/findings/" "$@" >"$work/log.txt" 2>&1 || status=$?
+execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -1)
+rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log.txt" | tail -1)
+findings=$(find "$work/findings" -type f | wc -l)
+echo "$name: ${execs:-?} executions in ${seconds} s (${rate:-?} exec/s), corpus $(find "$work/corpus" -type f | wc -l) files" \
+  "(from $(find "$seeds" -type f | wc -l) seeds), findings: $findings"
+if [ "$status" -ne 0 ] || [ "$findings" -ne 0 ]; then
+  echo "$name: FAILED (exit status $status); the end of $work/log.txt:"
+  tail -n 60 "$work/log.txt"
+  ls -l "$work/findings"
+  exit 1
+fi
