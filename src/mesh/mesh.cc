@@ -9,6 +9,7 @@
 
 #include "lavender/common/error.h"
 #include "lavender/io/files.h"
+#include "obj_indices.h"
 #include "ply_layout.h"
 
 namespace lavender::mesh {
@@ -71,6 +72,7 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension == ".ply") check_ply_layout(io::read_file(file), name);
+  if (extension == ".obj") check_obj_indices(io::read_file(file), name);
   Assimp::Importer importer;
   // Smooth normals with joined vertices: flat normals would split every
   // vertex (FINDINGS.md: 3x the vertices). Lines and points are dropped.

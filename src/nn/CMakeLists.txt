@@ -1,7 +1,8 @@
 # The segmentation network. Its own library so that torch's compile cost and
 # link weight stay out of every module that does not need it.
 find_package(Torch REQUIRED)
+find_package(ZLIB REQUIRED)  # the model file's CRC-32s (archive_check.cc)
 lavender_module(nn
-  SOURCES model.cc train.cc dataset.cc augment.cc eval.cc nn_segmenter.cc
+  SOURCES model.cc archive_check.cc train.cc dataset.cc augment.cc eval.cc nn_segmenter.cc
   DEPS lavender_config lavender_io lavender_common opencv_core opencv_imgproc
-  PRIVATE_DEPS ${TORCH_LIBRARIES})
+  PRIVATE_DEPS ${TORCH_LIBRARIES} ZLIB::ZLIB)

@@ -8,6 +8,8 @@
 #include <system_error>
 
 #include "lavender/common/error.h"
+#include "archive_check.h"
+#include "lavender/io/files.h"
 #include "net.h"
 
 namespace lavender::nn {
@@ -299,6 +301,7 @@ SegmentationModel SegmentationModel::load(const std::filesystem::path& file) {
   tune_allocator();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": model file not found");
+  check_archive_integrity(io::read_file(file), file.string());
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(file.string());

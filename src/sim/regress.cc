@@ -48,7 +48,7 @@ Results from_summary(const fs::path& file) {
   json j;
   try {
     j = json::parse(io::read_file(file));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double
     bad(file, std::string("not valid JSON: ") + e.what());
   }
   auto need = [&](const json& o, const char* key, const std::string& where) -> const json& {

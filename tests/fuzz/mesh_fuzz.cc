@@ -1,7 +1,10 @@
 // Mesh files through mesh::load_mesh (assimp), as the renderer loads plant
-// and robot meshes. Every input is read both as a .ply and as an .obj file
-// (assimp picks its importer by the extension). A mesh that loads must be
-// usable: as many normals and colours as positions, every index a vertex.
+// and robot meshes. An input that starts with "ply" is read as a .ply file,
+// any other as an .obj file (assimp picks its importer by the extension;
+// one read per input, since assimp's OBJ importer zeroes a 16 MB buffer
+// per file, which dominates the run time under ASan). A mesh that loads
+// must be usable: as many normals and colours as positions, every index a
+// vertex.
 #include "fuzz_input.h"
 #include "lavender/mesh/mesh.h"
 
@@ -22,10 +25,8 @@ void check_usable(const lavender::mesh::Mesh& m) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace lavender;
-  const auto& folder = fuzz::fresh_folder();
-  for (const char* name : {"mesh.ply", "mesh.obj"}) {
-    const auto file = fuzz::write_input(folder, name, fuzz::bytes(data, size));
-    fuzz::expect_only_input_errors([&] { check_usable(mesh::load_mesh(file)); });
-  }
+  const auto input = fuzz::bytes(data, size);
+  const auto file = fuzz::write_input(fuzz::fresh_folder(), input.starts_with("ply") ? "mesh.ply" : "mesh.obj", input);
+  fuzz::expect_only_input_errors([&] { check_usable(mesh::load_mesh(file)); });
   return 0;
 }

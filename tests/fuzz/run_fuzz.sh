@@ -13,15 +13,18 @@ rm -rf "$work"
 mkdir -p "$work/corpus" "$work/findings"
 cp -r "$seeds"/. "$work/corpus/"
 status=0
+start=$SECONDS
 # -timeout: an input that takes this long is a hang; -rss_limit_mb: libtorch's
 # arenas and a sanitized build need more than the default 2 GiB.
 "$binary" "$work/corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
   -artifact_prefix="$work/findings/" "$@" >"$work/log.txt" 2>&1 || status=$?
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -1)
 rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log.txt" | tail -1)
-findings=$(find "$work/findings" -type f | wc -l)
-echo "$name: ${execs:-?} executions in ${seconds} s (${rate:-?} exec/s), corpus $(find "$work/corpus" -type f | wc -l) files" \
-  "(from $(find "$seeds" -type f | wc -l) seeds), findings: $findings"
+# slow-unit-* files are inputs over libFuzzer's 10 s report threshold, kept for a look, not findings.
+findings=$(find "$work/findings" -type f ! -name 'slow-unit-*' | wc -l)
+echo "$name: ${execs:-?} executions in $((SECONDS - start)) s (${rate:-?} exec/s), corpus $(find "$work/corpus" -type f | wc -l) files" \
+  "(from $(find "$seeds" -type f | wc -l) seeds), findings: $findings," \
+  "slow inputs: $(find "$work/findings" -type f -name 'slow-unit-*' | wc -l)"
 if [ "$status" -ne 0 ] || [ "$findings" -ne 0 ]; then
   echo "$name: FAILED (exit status $status); the end of $work/log.txt:"
   tail -n 60 "$work/log.txt"

@@ -116,6 +116,31 @@ TEST(LoadMesh, MalformedPlyLayoutsAreInputErrors) {
   EXPECT_EQ(load_mesh(dir / "good.ply").triangle_count(), 1u);
 }
 
+// Indices assimp's OBJ importer rejects only after leaking (found by tests/fuzz/).
+TEST(LoadMesh, ObjIndicesOutOfRangeAreInputErrors) {
+  const fs::path dir = temp_dir("obj_indices");
+  const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n";
+  const std::pair<const char*, std::string> cases[] = {
+      {"OBJ line 5: vertex index 4 but the file has 3", vertices + "f 1 2 4\n"},
+      {"OBJ line 5: normal index 2 but the file has 1", vertices + "f 1//1 2//1 3//2\n"},
+      {"OBJ line 5: vertex index -4 before the first vertex", vertices + "f -1 -2 -4\n"},
+      {"OBJ line 5: vertex index 0", vertices + "f 0 1 2\n"},
+  };
+  for (const auto& [why, text] : cases) {
+    SCOPED_TRACE(why);
+    const fs::path file = dir / "bad.obj";
+    std::ofstream(file, std::ios::trunc) << text;
+    try {
+      load_mesh(file);
+      ADD_FAILURE() << "loaded";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string() + ": " + why), std::string::npos) << e.what();
+    }
+  }
+  std::ofstream(dir / "good.obj", std::ios::trunc) << vertices + "f 1//1 -2//1 3//-1\n";
+  EXPECT_EQ(load_mesh(dir / "good.obj").triangle_count(), 1u);
+}
+
 TEST(Assets, EveryMeshLoadsWithinItsTriangleBudget) {
   int files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(kAssets)) {

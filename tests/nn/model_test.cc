@@ -114,6 +114,26 @@ TEST(SegmentationModel, MissingOrCorruptWeightsNameTheFile) {
   std::filesystem::resize_file(truncated, size / 2);
   expect_input_error_naming([&] { SegmentationModel::load(truncated); }, truncated);
 
+  // One byte changed inside a record: torch would read it (found by
+  // tests/fuzz/: a changed code record crashed its importer); the CRC-32 does not match.
+  const auto damaged = dir / "damaged.pt";
+  std::filesystem::copy_file(good, damaged);
+  {
+    std::fstream f(damaged, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(size / 2));
+    const char byte = static_cast<char>(f.get());
+    f.seekp(static_cast<std::streamoff>(size / 2));
+    f.put(static_cast<char>(byte ^ 0x5a));
+  }
+  try {
+    SegmentationModel::load(damaged);
+    FAIL() << "no InputError for " << damaged;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(damaged.string() + ": not a readable model file (record "), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("fails its CRC-32"), std::string::npos) << e.what();
+  }
+
   expect_input_error_naming([&] { NnSegmenter segmenter(missing); }, missing);
   expect_input_error_naming([&] { NnSegmenter segmenter(garbage); }, garbage);
 }

@@ -127,6 +127,8 @@ TEST_F(Regress, BadFilesNameTheFile) {
   expect_error(dir / "empty", "holds neither summary.json nor table.csv");
   io::write_file_atomic(dir / "bad.json", "{\"runs\": 3");
   expect_error(dir / "bad.json", "not valid JSON");
+  io::write_file_atomic(dir / "huge.json", "{\"runs\": 1e999999}");  // beyond a double (found by tests/fuzz/)
+  expect_error(dir / "huge.json", "not valid JSON");
   io::write_file_atomic(dir / "keys.json", "{\"runs\": 3, \"successes\": 3, \"success_rate\": 1}");
   expect_error(dir / "keys.json", "rmse_mean_m: missing");
   io::write_file_atomic(dir / "bad.csv", "a,b\n1,2\n");
