@@ -1,5 +1,7 @@
 #include "lavender/mesh/mesh.h"
 
+#include <cctype>
+
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -7,6 +9,8 @@
 
 #include "lavender/common/error.h"
 #include "lavender/io/files.h"
+#include "obj_indices.h"
+#include "ply_layout.h"
 
 namespace lavender::mesh {
 
@@ -65,6 +69,10 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   const std::string name = file.string();
   io::check_input_file(file, "mesh file");
   if (!(options.scale > 0)) throw InputError(name + ": mesh scale must be > 0");
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".ply") check_ply_layout(io::read_file(file), name);
+  if (extension == ".obj") check_obj_indices(io::read_file(file), name);
   Assimp::Importer importer;
   // Smooth normals with joined vertices: flat normals would split every
   // vertex (3x the vertices). Lines and points are dropped.
@@ -72,9 +80,12 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   // Assimp turns a Z_UP Collada file into its own y-up convention; the
   // project is z-up (REP-103), so keep the file's axes as they are.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  // ValidateDataStructure runs first: the importers pass on out-of-range
+  // face indices of a malformed file, which the other steps would follow
+  // out of bounds (found by tests/fuzz/).
   const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_SortByPType | aiProcess_FindDegenerates);
+      name, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                aiProcess_GenSmoothNormals | aiProcess_SortByPType | aiProcess_FindDegenerates);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(name + ": cannot be read as a mesh (" + importer.GetErrorString() + ")");
   }

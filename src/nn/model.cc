@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "lavender/common/error.h"
+#include "archive_check.h"
 #include "lavender/io/files.h"
 #include "net.h"
 
@@ -308,6 +309,8 @@ void save_archive(torch::serialize::OutputArchive& archive, const std::filesyste
 
 void load_archive(torch::serialize::InputArchive& archive, const std::filesystem::path& file, const std::string& what) {
   io::check_input_file(file, what);
+  // torch does not check the records' CRC-32s: a damaged record can crash it.
+  check_archive_integrity(io::read_file(file), file.string());
   try {
     archive.load_from(file.string());
   } catch (const std::exception&) {
