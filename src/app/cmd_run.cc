@@ -25,12 +25,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Tables, summary and plots of one set of runs (a scenario, or one variant).
-void write_reports(const fs::path& dir, const std::string& title, const sim::Plan& plan,
+// Tables, summary and plots of one set of runs (a scenario, or one variant);
+// returns the Markdown table.
+std::string write_reports(const fs::path& dir, const std::string& title, const sim::Plan& plan,
                    const std::vector<sim::RunPlan>& runs, std::vector<sim::RunResult>& results, double wall_s) {
   io::write_file_atomic(dir / "summary.json",
                         sim::summary_json(results, plan.config_given, plan.config_used, wall_s).dump(2) + "\n");
-  io::write_file_atomic(dir / "table.md", sim::table_markdown(results, title));
+  const std::string table = sim::table_markdown(results, title);
+  io::write_file_atomic(dir / "table.md", table);
   io::write_file_atomic(dir / "table.csv", sim::table_csv(results));
   // Trajectories come back from the runs' files; the field is regenerated
   // (deterministic and cheap) for the picture.
@@ -43,6 +45,7 @@ void write_reports(const fs::path& dir, const std::string& title, const sim::Pla
     const field::Field field = sim::make_field(runs.front().params.world, runs.front().seed);
     io::write_bgr(dir / "trajectories.png", sim::plot_scenario(field, results));
   }
+  return table;
 }
 
 // A scenario file as given, or a bare name (`smoke`) as scenarios/smoke.yaml
@@ -99,6 +102,7 @@ int cmd_run(const Argv& argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<sim::VariantResult> variants;
   bool any_error = false;
+  std::string printed;  // the table, or the sweep's CSV
   for (const auto& v : plan.variants) {
     const fs::path dir = v.id.empty() ? out : out / v.id;
     const auto v0 = std::chrono::steady_clock::now();
@@ -106,20 +110,17 @@ int cmd_run(const Argv& argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
     std::string title = plan.name;
     for (const auto& [key, value] : v.values) title += " " + key + "=" + value;
-    write_reports(dir, title, plan, v.runs, results, wall);
+    printed = write_reports(dir, title, plan, v.runs, results, wall);
     for (const auto& r : results) any_error |= r.outcome == sim::Outcome::kError;
     variants.push_back({v.values, std::move(results)});
   }
   if (!plan.sweep_keys.empty()) {
-    io::write_file_atomic(out / "sweep.csv", sim::sweep_csv(variants));
+    printed = sim::sweep_csv(variants);
+    io::write_file_atomic(out / "sweep.csv", printed);
     for (const auto& [name, picture] : sim::sweep_plots(variants)) io::write_bgr(out / name, picture);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (plan.sweep_keys.empty()) {
-    std::cout << io::read_file(out / "table.md");
-  } else {
-    std::cout << io::read_file(out / "sweep.csv");
-  }
+  std::cout << printed;
   std::cerr << "lavender run: done in " << wall << " s\n";
   return any_error ? kExitFailure : kExitOk;
 }

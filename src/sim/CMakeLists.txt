@@ -13,3 +13,13 @@ lavender_module(sim
   DEPS lavender_sim_results lavender_field lavender_mesh lavender_render lavender_physics lavender_control lavender_perception
        lavender_config lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
   PRIVATE_DEPS lavender_io opencv_imgproc)
+
+# Results record the commit the program was built from (report.cc).
+set(git_commit_header ${PROJECT_BINARY_DIR}/generated/lavender_git_commit.h)
+add_custom_target(lavender_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${git_commit_header}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${git_commit_header}
+  COMMENT "Recording the git commit")
+add_dependencies(lavender_sim_results lavender_git_commit)
+target_include_directories(lavender_sim_results PRIVATE ${PROJECT_BINARY_DIR}/generated)

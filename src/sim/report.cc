@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "csv.h"
+#include "lavender_git_commit.h"
 #include "lavender/common/error.h"
 #include "lavender/io/files.h"
 #include "lavender/sim/metrics.h"
@@ -105,7 +106,9 @@ class FieldReader {
   std::string prefix_;
 };
 
-json software_json() { return {{"name", "lavender"}, {"version", LAVENDER_VERSION}}; }
+json software_json() {
+  return {{"name", "lavender"}, {"version", LAVENDER_VERSION}, {"commit", LAVENDER_GIT_COMMIT}};
+}
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(); }
 

@@ -143,5 +143,26 @@ TEST_F(PlanTest, AnEmptyScenarioIsNoScenario) {
               ::testing::ThrowsMessage<InputError>(HasSubstr(": is a folder, not a scenario file")));
 }
 
+// Every shipped scenario loads, finds its files and expands into runs, each
+// with a corridor its world has.
+TEST(ShippedScenarios, EveryOneLoadsAndPlans) {
+  int scenarios = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Plan p = make_plan(entry.path(), {});
+    EXPECT_GT(p.run_count(), 0u);
+    EXPECT_EQ(p.variants.size() > 1, !p.sweep_keys.empty());
+    for (const auto& v : p.variants) {
+      for (const auto& r : v.runs) {
+        EXPECT_TRUE(std::filesystem::is_regular_file(r.params.world.file)) << r.params.world.file;
+        EXPECT_TRUE(std::filesystem::is_regular_file(r.params.robot.urdf)) << r.params.robot.urdf;
+      }
+    }
+    ++scenarios;
+  }
+  EXPECT_GE(scenarios, 5);
+}
+
 }  // namespace
 }  // namespace lavender::sim

@@ -146,6 +146,9 @@ TEST(SummaryJson, ExactlyTheRequiredTopLevelKeys) {
   EXPECT_EQ(j["config_given"], given);
   EXPECT_EQ(j["config_used"], used);
   EXPECT_EQ(j["software"]["name"], "lavender");
+  // The commit the program was built from: 40 hex digits (and "-dirty"), or
+  // "unknown" outside a git checkout.
+  EXPECT_THAT(j["software"]["commit"].get<std::string>(), ::testing::MatchesRegex("unknown|[0-9a-f]{40}(-dirty)?"));
   ASSERT_EQ(j["per_run"].size(), 3u);
   const auto& e = j["per_run"][1];
   for (const char* k : {"seed", "path_m", "rmse_m", "success", "reason", "brushes", "id", "type", "corridor",

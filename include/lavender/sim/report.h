@@ -58,7 +58,7 @@ void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, i
 std::vector<Sample> read_trajectory_csv(const std::filesystem::path& file);
 
 // Everything in the RunResult except its trajectory and events, plus the
-// software's name and version: enough to resume a batch without the run.
+// software's name, version and git commit: enough to resume a batch without the run.
 nlohmann::json result_json(const RunResult& r);
 // Reads result.json back; InputError naming the file and key when it is
 // malformed. read_result_json(f) equals r, trajectory and events aside
@@ -75,7 +75,7 @@ nlohmann::json run_entry(const RunResult& r);
 // batch's, given), real_time_factor (sim / wall; null for wall <= 0),
 // per_run (run_entry in index order), config_given, config_used, timing
 // ({frames, ticks, ms_per_frame: {render, segment, control, physics, output},
-// seconds: {the same and setup}}, summed over runs) and software {name, version}.
+// seconds: {the same and setup}}, summed over runs) and software {name, version, commit}.
 nlohmann::json summary_json(const std::vector<RunResult>& runs, const nlohmann::json& config_given,
                             const nlohmann::json& config_used, double wall_seconds);
 
