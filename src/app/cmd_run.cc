@@ -34,17 +34,14 @@ std::string write_reports(const fs::path& dir, const std::string& title, const s
   const std::string table = sim::table_markdown(results, title);
   io::write_file_atomic(dir / "table.md", table);
   io::write_file_atomic(dir / "table.csv", sim::table_csv(results));
-  // Trajectories come back from the runs' files; the field is regenerated
-  // (deterministic and cheap) for the picture.
+  // Trajectories of runs finished in child processes come back from their
+  // files (the parent never holds them); the picture needs nothing else.
   for (auto& r : results) {
     if (r.trajectory.empty() && fs::exists(dir / r.id / "trajectory.csv")) {
       r.trajectory = sim::read_trajectory_csv(dir / r.id / "trajectory.csv");
     }
   }
-  if (!runs.empty()) {
-    const field::Field field = sim::make_field(runs.front().params.world, runs.front().seed);
-    io::write_bgr(dir / "trajectories.png", sim::plot_scenario(field, results));
-  }
+  io::write_bgr(dir / "trajectories.png", sim::plot_scenario(results));
   return table;
 }
 

@@ -1,6 +1,7 @@
 // lavender: the command-line program. Dispatches to a subcommand and turns
 // errors into exit statuses (2 for bad input, 1 for anything else).
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -57,6 +58,11 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const InputError& e) {
     std::cerr << "lavender: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the system refused (permissions, a file where
+    // a folder should be...): bad input, named with the system's reason.
+    std::cerr << "lavender: " << e.path1().string() << ": " << e.code().message() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "lavender: internal error: " << e.what() << "\n";

@@ -154,10 +154,10 @@ cv::Mat field_panel(const field::Field& field, const RunResult& r) {
 }
 
 // Lateral error against arc length for the given runs, one series each.
-io::Plot lateral_plot(const field::Field& field, const std::vector<const RunResult*>& runs, int height,
-                      bool one_run) {
-  double smin = 0, smax = field.row_length_m, emax = 0.05;
+io::Plot lateral_plot(const std::vector<const RunResult*>& runs, int height, bool one_run) {
+  double smin = 0, smax = 0, emax = 0.05;
   for (const auto* r : runs) {
+    smax = std::max(smax, r->row_length_m);
     for (const auto& s : r->trajectory) {
       smin = std::min(smin, s.s_m), smax = std::max(smax, s.s_m);
       if (std::isfinite(s.lateral_m)) emax = std::max(emax, std::abs(s.lateral_m));
@@ -181,7 +181,7 @@ io::Plot lateral_plot(const field::Field& field, const std::vector<const RunResu
 }  // namespace
 
 cv::Mat plot_run(const field::Field& field, const RunResult& r) {
-  io::Plot lateral = lateral_plot(field, {&r}, 300, true);
+  io::Plot lateral = lateral_plot({&r}, 300, true);
   const auto& m = r.metrics;
   lateral.legend(io::LegendPlace::kNone)
       .title(m.rmse_samples > 0 ? "lateral error: RMSE " + fmt("%.3f", m.rmse_m) + " m over " +
@@ -192,7 +192,7 @@ cv::Mat plot_run(const field::Field& field, const RunResult& r) {
   return io::stack_vertical({field_panel(field, r), lateral.render()});
 }
 
-cv::Mat plot_scenario(const field::Field& field, const std::vector<RunResult>& runs) {
+cv::Mat plot_scenario(const std::vector<RunResult>& runs) {
   std::vector<const RunResult*> order;
   for (const auto& r : runs) order.push_back(&r);
   std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->index < b->index; });
@@ -201,7 +201,7 @@ cv::Mat plot_scenario(const field::Field& field, const std::vector<RunResult>& r
   if (st.rmse_runs > 0) {
     title += ", RMSE " + fmt("%.3f", st.rmse_mean_m) + " +/- " + fmt("%.3f", st.rmse_std_m) + " m";
   }
-  io::Plot plot = lateral_plot(field, order, 560, false);
+  io::Plot plot = lateral_plot(order, 560, false);
   plot.title(title).legend(order.size() > 8 ? io::LegendPlace::kBelow : io::LegendPlace::kTopRight);
   return plot.render();
 }

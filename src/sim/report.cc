@@ -56,6 +56,7 @@ void visit_run(R& r, F&& f) {
   f("reason", r.reason);
   f("sim_seconds", r.sim_seconds);
   f("wall_seconds", r.wall_seconds);
+  f("row_length_m", r.row_length_m);
 }
 
 // Reads one field of result.json, checking its JSON type.

@@ -233,6 +233,7 @@ RunResult finish(RunState&& run) {
   r.success = r.outcome == Outcome::kSuccess;
   r.reason = outcome_name(r.outcome);
   r.sim_seconds = r.trajectory.empty() ? 0.0 : r.trajectory.back().t_s;
+  r.row_length_m = run.row_length_m;
   compute_rmse(r.trajectory, run.row_length_m, run.params.loop.rmse_spacing_m, r.metrics);
   r.metrics.path_m = path_length_in_row(r.trajectory, run.row_length_m);
   r.metrics.brushes = static_cast<int>(run.physics->total_brushes());

@@ -72,7 +72,7 @@ TEST(PlotScenario, OneLinePerRun) {
   const auto field = fake_field();
   std::vector<RunResult> runs = {fake_run(0, 0.077, 8.26), fake_run(1, 0.073, 8.36),
                                  fake_run(2, 0.082, 8.14, false, Outcome::kTimeout, 6.0, 0.15)};
-  const cv::Mat img = plot_scenario(field, runs);
+  const cv::Mat img = plot_scenario(runs);
   keep("plot_scenario.png", img);
   EXPECT_EQ(img.cols, 1200);
   for (int i = 0; i < 3; ++i) EXPECT_GT(pixels_of(img, io::colour::series(i)), 300) << i;

@@ -27,6 +27,6 @@ cv::Mat plot_run(const field::Field& field, const RunResult& r);
 // All runs' lateral error against distance along the row in one plot, one
 // colour per run with a legend (test number, seed, RMSE, outcome), and the
 // batch's success rate and RMSE mean +/- std in the title.
-cv::Mat plot_scenario(const field::Field& field, const std::vector<RunResult>& runs);
+cv::Mat plot_scenario(const std::vector<RunResult>& runs);
 
 }  // namespace lavender::sim

@@ -87,6 +87,7 @@ struct RunResult {
   Metrics metrics;
   double sim_seconds = 0;
   double wall_seconds = 0;
+  double row_length_m = 0;        // the driven corridor's centerline length: where s ends
   Timing timing;
   std::vector<Sample> trajectory;
   std::vector<Event> events;
