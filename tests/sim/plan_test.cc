@@ -125,7 +125,7 @@ TEST_F(PlanTest, EveryDistinctUrdfIsLoadedBeforeAnyRun) {
               HasSubstr("s.yaml: runs.list[1].set: robot.urdf: " + bad + ": <robot>: not a valid URDF"));
   EXPECT_THAT(error("", {"robot.urdf=" + bad}), HasSubstr("--set: robot.urdf: " + bad + ": <robot>"));
   EXPECT_THAT(error("robot: {urdf: " + (dir / "none.urdf").string() + "}\n"),
-              HasSubstr("s.yaml: robot.urdf: " + (dir / "none.urdf").string() + ": no such file"));
+              HasSubstr("s.yaml: robot.urdf: no such URDF file, got " + (dir / "none.urdf").string()));
   EXPECT_EQ(error(""), "");  // the shipped Husky
 }
 
