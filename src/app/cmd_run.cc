@@ -17,7 +17,6 @@
 #include "lavender/sim/plots.h"
 #include "lavender/sim/report.h"
 #include "lavender/sim/sweep_report.h"
-#include "lavender/sim/world.h"
 #include "segmenters.h"
 
 namespace lavender::app {
@@ -28,7 +27,7 @@ namespace fs = std::filesystem;
 // Tables, summary and plots of one set of runs (a scenario, or one variant);
 // returns the Markdown table.
 std::string write_reports(const fs::path& dir, const std::string& title, const sim::Plan& plan,
-                   const std::vector<sim::RunPlan>& runs, std::vector<sim::RunResult>& results, double wall_s) {
+                          std::vector<sim::RunResult>& results, double wall_s) {
   io::write_file_atomic(dir / "summary.json",
                         sim::summary_json(results, plan.config_given, plan.config_used, wall_s).dump(2) + "\n");
   const std::string table = sim::table_markdown(results, title);
@@ -107,7 +106,7 @@ int cmd_run(const Argv& argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
     std::string title = plan.name;
     for (const auto& [key, value] : v.values) title += " " + key + "=" + value;
-    printed = write_reports(dir, title, plan, v.runs, results, wall);
+    printed = write_reports(dir, title, plan, results, wall);
     for (const auto& r : results) any_error |= r.outcome == sim::Outcome::kError;
     variants.push_back({v.values, std::move(results)});
   }
