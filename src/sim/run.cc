@@ -125,7 +125,7 @@ void sense(RunState& run, render::View& view) {
   if (!run.camera_tick) return;
   Stopwatch w(run.result.timing.render_s);
   run.frame = view.render_from_base(run.physics->robot_state().world_from_base, run.params.camera,
-                                        run.params.lighting.at(run.t_s()), run.camera_rng.next_u64(), run.outputs);
+                                    run.params.lighting.at(run.t_s()), run.camera_rng.next_u64(), run.outputs);
 }
 
 void perceive(RunState& run, perception::Segmenter& segmenter) {
