@@ -1,8 +1,10 @@
 // lavender run [SCENARIO]: the closed loop over every run of a scenario,
 // with tables, plots and a summary under results/<scenario>/.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
-#include <set>
+#include <optional>
+#include <vector>
 
 #include <unistd.h>
 
@@ -23,6 +25,14 @@ namespace lavender::app {
 namespace {
 
 namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// A variant's runs as they finish.
+struct VariantProgress {
+  std::size_t remaining = 0;  // runs not finished yet
+  std::optional<Clock::time_point> started;  // its first run was handed out
+  std::vector<sim::RunResult> results;
+};
 
 // Tables, summary and plots of one set of runs (a scenario, or one variant);
 // returns the Markdown table.
@@ -33,8 +43,8 @@ std::string write_reports(const fs::path& dir, const std::string& title, const s
   const std::string table = sim::table_markdown(results, title);
   io::write_file_atomic(dir / "table.md", table);
   io::write_file_atomic(dir / "table.csv", sim::table_csv(results));
-  // Trajectories of runs finished in child processes come back from their
-  // files (the parent never holds them); the picture needs nothing else.
+  // Resumed runs' trajectories come back from their files (the workers
+  // send the others'); the picture needs nothing else.
   for (auto& r : results) {
     if (r.trajectory.empty() && fs::exists(dir / r.id / "trajectory.csv")) {
       r.trajectory = sim::read_trajectory_csv(dir / r.id / "trajectory.csv");
@@ -62,7 +72,7 @@ int cmd_run(const Argv& argv) {
                 "and trajectory plots under results/<scenario>/.")
           .positional("SCENARIO", "scenario file, or a shipped scenario's name such as smoke (default: paper_sim)", false)
           .option("--out", "DIR", "where results go (default: results/<scenario name> in the working folder)")
-          .option("-j", "N", "runs at once, each in its own process (default 1)")
+          .option("-j", "N", "runs at once: worker processes, each running run after run (default 1)")
           .repeated("--set", "KEY=VALUE", "override a scenario key, e.g. controller.v_max=0.4")
           .flag("--resume", "skip runs already finished with the same configuration")
           .parse(argv);
@@ -73,49 +83,67 @@ int cmd_run(const Argv& argv) {
   if (jobs < 1) throw InputError("-j: must be >= 1, got " + std::to_string(jobs));
   // Everything is read and checked here, before any run starts.
   const sim::Plan plan = sim::make_plan(scenario, args->values("--set"));
-  // Each distinct segmenter is built once here: weights load, or a clear error.
-  std::set<std::string> checked;
-  for (const auto& v : plan.variants) {
-    for (const auto& r : v.runs) {
-      if (checked.insert(r.params.perception.segmenter + "|" + r.params.perception.model).second) {
-        make_segmenter(r.params.perception);
-      }
-    }
-  }
   const fs::path out = args->value("--out") ? fs::path(*args->value("--out"))
                                             : fs::path("results") / plan.name;
-  // Only now: bad input leaves nothing behind.
-  io::create_output_folder(out, (args->value("--out") ? "--out " : "results folder ") + out.string());
-  std::cerr << "lavender run: " << plan.name << ": " << plan.run_count() << " run(s)"
-            << (plan.variants.size() > 1 ? " in " + std::to_string(plan.variants.size()) + " variants" : "")
-            << ", " << jobs << " at a time, results in " << out.string() << "\n";
+
+  // One flat list of every run of every variant, in plan order.
+  std::vector<sim::BatchItem> items;
+  std::vector<std::size_t> variant_of;
+  for (std::size_t v = 0; v < plan.variants.size(); ++v) {
+    const sim::Variant& variant = plan.variants[v];
+    const auto more = sim::batch_items(variant.runs, variant.id.empty() ? out : out / variant.id,
+                                       variant.id.empty() ? "" : variant.id + "/");
+    items.insert(items.end(), more.begin(), more.end());
+    variant_of.insert(variant_of.end(), more.size(), v);
+  }
 
   sim::BatchOptions options;
   options.jobs = jobs;
   options.resume = args->flag("--resume");
   options.progress_bar = ::isatty(STDERR_FILENO) != 0;
+  std::vector<VariantProgress> variants(plan.variants.size());
+  for (std::size_t i = 0; i < items.size(); ++i) ++variants[variant_of[i]].remaining;
+  options.on_start = [&](std::size_t item) {
+    VariantProgress& v = variants[variant_of[item]];
+    if (!v.started) v.started = Clock::now();
+  };
+  // The workers start and build the segmenters (loading weights) here: bad
+  // weights stop the command before any run, with nothing written.
+  sim::Batch batch(items, options, make_segmenter);
+  io::create_output_folder(out, (args->value("--out") ? "--out " : "results folder ") + out.string());
+  std::cerr << "lavender run: " << plan.name << ": " << plan.run_count() << " run(s)"
+            << (plan.variants.size() > 1 ? " in " + std::to_string(plan.variants.size()) + " variants" : "")
+            << ", " << jobs << " at a time, results in " << out.string() << "\n";
 
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<sim::VariantResult> variants;
-  bool any_error = false;
+  const auto t0 = Clock::now();
   std::string printed;  // the table, or the sweep's CSV
-  for (const auto& v : plan.variants) {
-    const fs::path dir = v.id.empty() ? out : out / v.id;
-    const auto v0 = std::chrono::steady_clock::now();
-    auto results = sim::run_batch(v.runs, dir, options, make_segmenter);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+  bool any_error = false;
+  batch.run([&](std::size_t item, sim::RunResult&& result, bool) {
+    const std::size_t index = variant_of[item];
+    VariantProgress& v = variants[index];
+    any_error |= result.outcome == sim::Outcome::kError;
+    v.results.push_back(std::move(result));
+    if (--v.remaining > 0) return;
+    // The variant's last run: its reports now, then its trajectories go.
+    std::sort(v.results.begin(), v.results.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+    const sim::Variant& variant = plan.variants[index];
+    const auto t_first = plan.sweep_keys.empty() || !v.started ? t0 : *v.started;
+    const double wall = std::chrono::duration<double>(Clock::now() - t_first).count();
     std::string title = plan.name;
-    for (const auto& [key, value] : v.values) title += " " + key + "=" + value;
-    printed = write_reports(dir, title, plan, results, wall);
-    for (const auto& r : results) any_error |= r.outcome == sim::Outcome::kError;
-    variants.push_back({v.values, std::move(results)});
-  }
+    for (const auto& [key, value] : variant.values) title += " " + key + "=" + value;
+    printed = write_reports(variant.id.empty() ? out : out / variant.id, title, plan, v.results, wall);
+    for (auto& r : v.results) r.trajectory = {};
+  });
   if (!plan.sweep_keys.empty()) {
-    printed = sim::sweep_csv(variants);
+    std::vector<sim::VariantResult> swept;
+    for (std::size_t v = 0; v < plan.variants.size(); ++v) {
+      swept.push_back({plan.variants[v].values, std::move(variants[v].results)});
+    }
+    printed = sim::sweep_csv(swept);
     io::write_file_atomic(out / "sweep.csv", printed);
-    for (const auto& [name, picture] : sim::sweep_plots(variants)) io::write_bgr(out / name, picture);
+    for (const auto& [name, picture] : sim::sweep_plots(swept)) io::write_bgr(out / name, picture);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   std::cout << printed;
   std::cerr << "lavender run: done in " << wall << " s\n";
   return any_error ? kExitFailure : kExitOk;

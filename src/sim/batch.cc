@@ -1,48 +1,38 @@
 #include "lavender/sim/batch.h"
 
+#include <algorithm>
 #include <cerrno>
-#include <fcntl.h>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <iostream>
-#include <map>
-#include <sstream>
+#include <optional>
+#include <stdexcept>
 
 #include <poll.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "lavender/io/files.h"
-#include "lavender/io/images.h"
-#include "lavender/render/renderer.h"
-#include "lavender/sim/plots.h"
+#include "channel.h"
+#include "lavender/common/error.h"
 #include "lavender/sim/report.h"
+#include "worker_process.h"
 
 namespace lavender::sim {
 namespace fs = std::filesystem;
 
-RunResult run_here(const RunPlan& run, const fs::path& run_dir, const SegmenterFactory& make_segmenter,
-                   const ProgressFn& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto world = load_world(run.params.world, run.params.robot, run.seed);
-  render::Context context;
-  const render::Scene scene(context, world->field, world->meshes, run.params.render);
-  render::View view(scene);
-  auto segmenter = make_segmenter(run.params.perception);
-  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  RunResult r = simulate(*world, run, view, *segmenter, progress);
-  r.timing.setup_s += setup;
-  const auto t1 = std::chrono::steady_clock::now();
-  write_run_files(run_dir, r, run.params.loop.trajectory_every_ticks);
-  io::write_bgr(run_dir / "trajectory.png", plot_run(world->field, r));
-  r.timing.output_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  // result.json last, now with the output time: its presence marks the run finished.
-  io::write_file_atomic(run_dir / "result.json", result_json(r).dump(2) + "\n");
-  return r;
+std::vector<BatchItem> batch_items(const std::vector<RunPlan>& runs, const fs::path& dir, const std::string& prefix) {
+  std::vector<BatchItem> items;
+  items.reserve(runs.size());
+  for (const RunPlan& r : runs) items.push_back({&r, dir / r.id, prefix + r.id});
+  return items;
 }
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 RunResult failed_run(const RunPlan& plan, const std::string& reason) {
   RunResult r = named_result(plan);
@@ -51,49 +41,34 @@ RunResult failed_run(const RunPlan& plan, const std::string& reason) {
   return r;
 }
 
-// The child's side: run, write, report how it went through the exit status.
-// `progress_fd` gets the simulated seconds so far, as doubles, about once a
-// simulated second; a full pipe drops an update rather than wait.
-[[noreturn]] void child_main(const RunPlan& plan, const fs::path& run_dir, const SegmenterFactory& make_segmenter,
-                             int progress_fd) {
-  int status = 0;
-  try {
-    fs::create_directories(run_dir);
-    run_here(plan, run_dir, make_segmenter, [progress_fd](double sim_seconds) {
-      [[maybe_unused]] const ssize_t n = ::write(progress_fd, &sim_seconds, sizeof sim_seconds);
-    });
-  } catch (const std::exception& e) {
-    try {
-      io::write_file_atomic(run_dir / "error.txt", std::string(e.what()) + "\n");
-    } catch (...) {
-    }
-    status = 3;
-  }
-  std::fflush(nullptr);
-  ::_exit(status);
+// The result a worker sent: result.json's text, a NUL, trajectory.csv's.
+RunResult parse_finished(const BatchItem& item, const std::string& payload) {
+  const std::size_t nul = payload.find('\0');
+  if (nul == std::string::npos) throw std::runtime_error("no trajectory after the result");
+  RunResult r = parse_result_json(payload.substr(0, nul), item.dir / "result.json");
+  r.trajectory = parse_trajectory_csv(payload.substr(nul + 1), item.dir / "trajectory.csv");
+  return r;
 }
 
-std::string read_error(const fs::path& run_dir) {
-  std::error_code ec;
-  if (!fs::exists(run_dir / "error.txt", ec)) return "";
-  std::string text = io::read_file(run_dir / "error.txt");
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  return text;
+std::string signal_text(int signal) {
+  return "signal " + std::to_string(signal) + ", " + strsignal(signal);
 }
 
 class Progress {
  public:
-  Progress(std::size_t total, bool bar) : total_(total), bar_(bar), t0_(std::chrono::steady_clock::now()) {}
-  void finished(const RunResult& r, bool resumed) {
+  Progress(std::size_t total, bool bar) : total_(total), bar_(bar), t0_(Clock::now()) {}
+  void finished(const BatchItem& item, const RunResult& r, bool resumed) {
     ++done_;
     sim_done_ += r.sim_seconds;
     if (bar_) {
       draw(0);
       return;
     }
-    std::fprintf(stderr, "[%zu/%zu] %s: %s%s, rmse %.3f m, path %.2f m, %.1f s simulated\n", done_, total_,
-                 r.id.c_str(), r.reason.c_str(), resumed ? " (resumed)" : "", r.metrics.rmse_m, r.metrics.path_m,
-                 r.sim_seconds);
+    std::fprintf(stderr, "[%zu/%zu] %s: %s%s, rmse %.3f m, path %.2f m, %.1f s simulated", done_, total_,
+                 item.label.c_str(), r.reason.c_str(), resumed ? " (resumed)" : "", r.metrics.rmse_m,
+                 r.metrics.path_m, r.sim_seconds);
+    if (!resumed && r.outcome != Outcome::kError) std::fprintf(stderr, ", set-up %.0f ms", 1000 * r.timing.setup_s);
+    std::fprintf(stderr, "\n");
   }
   // The runs in flight have simulated `running_sim_s` so far.
   void running(double running_sim_s) const {
@@ -102,7 +77,7 @@ class Progress {
 
  private:
   void draw(double running_sim_s) const {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double wall = std::chrono::duration<double>(Clock::now() - t0_).count();
     const double sim = sim_done_ + running_sim_s;
     const int width = 30;
     const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
@@ -116,115 +91,256 @@ class Progress {
   std::size_t total_, done_ = 0;
   bool bar_;
   double sim_done_ = 0;
-  std::chrono::steady_clock::time_point t0_;
+  Clock::time_point t0_;
+};
+
+// One worker process as the parent sees it.
+struct WorkerProcess {
+  pid_t pid = -1;
+  int fd = -1;  // the parent's end of its socket
+  channel::Reader reader;
+  bool ready = false;                // its segmenters are built
+  std::optional<std::size_t> item;   // the item it runs
+  double sim_s = 0;                  // that run's simulated seconds, as last reported
+  Clock::time_point last_heard;
+  bool killed_as_hung = false;
+  bool gone = false;                 // its socket has closed
 };
 
 }  // namespace
 
-std::vector<RunResult> run_batch(const std::vector<RunPlan>& runs, const fs::path& dir, const BatchOptions& options,
-                                 const SegmenterFactory& make_segmenter) {
-  std::vector<RunResult> results(runs.size());
-  Progress progress(runs.size(), options.progress_bar);
+struct Batch::Impl {
+  const std::vector<BatchItem>& items;
+  BatchOptions options;
+  SegmenterFactory make_segmenter;
+  std::vector<std::pair<std::size_t, RunResult>> resumed;
+  std::vector<std::size_t> todo;        // items to run, in list order
+  std::vector<const RunPlan*> plans;    // their runs, for the workers' segmenters
+  std::size_t next = 0;                 // the next of `todo` to hand out
+  std::size_t finished = 0;             // of `todo`
+  std::vector<WorkerProcess> workers;
+  std::optional<std::string> cannot_prepare;  // a replacement worker could not build its segmenters
 
-  std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const fs::path result_file = dir / runs[i].id / "result.json";
-    if (options.resume && fs::exists(result_file)) {
-      try {
-        RunResult r = read_result_json(result_file);
-        if (r.config_used == runs[i].config_used) {
-          results[i] = std::move(r);
-          progress.finished(results[i], true);
-          continue;
+  Impl(const std::vector<BatchItem>& items, BatchOptions options, SegmenterFactory make_segmenter)
+      : items(items), options(std::move(options)), make_segmenter(std::move(make_segmenter)) {}
+
+  void find_resumed() {
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const fs::path result_file = items[i].dir / "result.json";
+      if (options.resume && fs::exists(result_file)) {
+        try {
+          RunResult r = read_result_json(result_file);
+          if (r.config_used == items[i].run->config_used) {
+            resumed.emplace_back(i, std::move(r));
+            continue;
+          }
+        } catch (const std::exception&) {
+          // An unreadable result is redone.
         }
-      } catch (const std::exception&) {
-        // An unreadable result is redone.
       }
+      todo.push_back(i);
+      plans.push_back(items[i].run);
     }
-    todo.push_back(i);
   }
 
-  struct Child {
-    std::size_t run = 0;
-    int progress_fd = -1;  // read end of the child's progress pipe
-    double sim_s = 0;      // simulated so far, as last reported
-  };
-  std::map<pid_t, Child> children;
-  std::size_t next = 0;
-  const int jobs = std::max(1, options.jobs);
-  std::fflush(nullptr);  // nothing buffered may be written twice by the children
-  while (next < todo.size() || !children.empty()) {
-    while (next < todo.size() && static_cast<int>(children.size()) < jobs) {
-      const std::size_t i = todo[next++];
-      const fs::path run_dir = dir / runs[i].id;
-      std::error_code ec;
-      fs::remove(run_dir / "result.json", ec);
-      fs::remove(run_dir / "error.txt", ec);
-      int fds[2];
-      if (::pipe2(fds, O_CLOEXEC) != 0) {
-        results[i] = failed_run(runs[i], std::string("error: pipe failed: ") + std::strerror(errno));
-        continue;
-      }
-      ::fcntl(fds[1], F_SETFL, O_NONBLOCK);
-      const pid_t pid = ::fork();
-      if (pid < 0) {
-        results[i] = failed_run(runs[i], std::string("error: fork failed: ") + std::strerror(errno));
-        ::close(fds[0]);
-        ::close(fds[1]);
-        continue;
-      }
-      if (pid == 0) {
-        ::close(fds[0]);
-        child_main(runs[i], run_dir, make_segmenter, fds[1]);
-      }
-      ::close(fds[1]);
-      children[pid] = {i, fds[0]};
+  void spawn() {
+    int fds[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
+      throw std::runtime_error(std::string("batch: socketpair failed: ") + std::strerror(errno));
     }
-    if (children.empty()) continue;
-    // Progress until a child's pipe closes: it has exited (or is exiting).
+    const pid_t parent = ::getpid();
+    std::fflush(nullptr);  // nothing buffered may be written twice
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      throw std::runtime_error(std::string("batch: fork failed: ") + std::strerror(errno));
+    }
+    if (pid == 0) {
+      // Only its own socket: a worker holding another's would keep that one
+      // from seeing the parent go.
+      ::close(fds[0]);
+      for (const WorkerProcess& w : workers) ::close(w.fd);
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(0);
+      worker_main(fds[1], items, plans, make_segmenter, options.fields_per_worker);
+    }
+    ::close(fds[1]);
+    WorkerProcess w;
+    w.pid = pid;
+    w.fd = fds[0];
+    w.last_heard = Clock::now();
+    workers.push_back(std::move(w));
+  }
+
+  // Waits up to timeout_ms for messages; reads them and marks the workers whose socket closed.
+  void poll_workers(int timeout_ms) {
     std::vector<pollfd> polled;
-    std::vector<pid_t> pids;
-    for (const auto& [pid, child] : children) polled.push_back({child.progress_fd, POLLIN, 0}), pids.push_back(pid);
-    if (::poll(polled.data(), polled.size(), -1) < 0) {
-      if (errno == EINTR) continue;
+    for (const WorkerProcess& w : workers) polled.push_back({w.fd, POLLIN, 0});
+    if (::poll(polled.data(), polled.size(), timeout_ms) < 0) {
+      if (errno == EINTR) return;
+      throw std::runtime_error(std::string("batch: poll failed: ") + std::strerror(errno));
+    }
+    for (std::size_t k = 0; k < polled.size(); ++k) {
+      if (polled[k].revents != 0 && !workers[k].reader.read_from(workers[k].fd)) workers[k].gone = true;
+    }
+  }
+
+  // An idle worker ends when its socket closes; one that is busy is killed.
+  ~Impl() {
+    for (WorkerProcess& w : workers) {
+      if (w.item || !w.ready) ::kill(w.pid, SIGKILL);
+      reap(w);
+    }
+  }
+
+  // How a gone worker ended, for the run it had.
+  std::string reap(WorkerProcess& w) {
+    ::close(w.fd);
+    int status = 0;
+    while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (w.killed_as_hung) {
+      return "error: hung: no word from its worker for " + std::to_string(static_cast<int>(options.stall_timeout_s)) +
+             " s (killed)";
+    }
+    if (WIFSIGNALED(status)) return "error: crashed (" + signal_text(WTERMSIG(status)) + ")";
+    return "error: its worker exited (status " + std::to_string(WEXITSTATUS(status)) + ") in the middle of the run";
+  }
+};
+
+Batch::Batch(const std::vector<BatchItem>& items, BatchOptions options, SegmenterFactory make_segmenter)
+    : impl_(std::make_unique<Impl>(items, std::move(options), std::move(make_segmenter))) {
+  Impl& b = *impl_;
+  b.find_resumed();
+  const std::size_t n = std::min<std::size_t>(std::max(1, b.options.jobs), b.todo.size());
+  for (std::size_t k = 0; k < n; ++k) b.spawn();
+  // Every worker builds the segmenters before any run starts.
+  while (std::any_of(b.workers.begin(), b.workers.end(), [](const WorkerProcess& w) { return !w.ready; })) {
+    b.poll_workers(-1);
+    for (WorkerProcess& w : b.workers) {
+      while (auto m = w.reader.next()) {
+        if (m->type == channel::Type::kReady) w.ready = true;
+        if (m->type == channel::Type::kPrepareFailed) throw InputError(m->payload);
+      }
+      if (w.gone && !w.ready) {
+        throw InputError("perception: building the segmenter ended its worker: " + b.reap(w));
+      }
+    }
+  }
+}
+
+Batch::~Batch() = default;
+
+std::size_t Batch::to_run() const { return impl_->todo.size(); }
+
+void Batch::run(const ResultFn& on_result) {
+  Impl& b = *impl_;
+  Progress progress(b.items.size(), b.options.progress_bar);
+  for (auto& [i, r] : b.resumed) {
+    progress.finished(b.items[i], r, true);
+    on_result(i, std::move(r), true);
+  }
+  b.resumed.clear();
+
+  const auto finish = [&](WorkerProcess& w, RunResult&& r) {
+    const std::size_t i = *w.item;
+    w.item.reset();
+    ++b.finished;
+    progress.finished(b.items[i], r, false);
+    on_result(i, std::move(r), false);
+  };
+
+  while (b.finished < b.todo.size()) {
+    // Hand out the next items, in list order, to every idle worker.
+    for (WorkerProcess& w : b.workers) {
+      if (!w.ready || w.item || w.gone || b.next >= b.todo.size()) continue;
+      const std::size_t i = b.todo[b.next++];
+      std::error_code ec;
+      fs::remove(b.items[i].dir / "result.json", ec);
+      fs::remove(b.items[i].dir / "error.txt", ec);
+      w.item = i;
+      w.sim_s = 0;
+      w.last_heard = Clock::now();
+      if (b.options.on_start) b.options.on_start(i);
+      if (!channel::send(w.fd, channel::Type::kRun, channel::pack_u64(i))) w.gone = true;
+    }
+    // Items nobody can run: a replacement could not build its segmenters.
+    if (b.cannot_prepare && b.workers.empty()) {
+      while (b.next < b.todo.size()) {
+        const std::size_t i = b.todo[b.next++];
+        ++b.finished;
+        RunResult r = failed_run(*b.items[i].run, "error: " + *b.cannot_prepare);
+        progress.finished(b.items[i], r, false);
+        on_result(i, std::move(r), false);
+      }
       break;
     }
-    pid_t ended = -1;
-    for (std::size_t k = 0; k < polled.size(); ++k) {
-      if (polled[k].revents == 0) continue;
-      Child& child = children[pids[k]];
-      double update[64];
-      const ssize_t n = ::read(child.progress_fd, update, sizeof update);
-      if (n >= static_cast<ssize_t>(sizeof(double))) child.sim_s = update[std::size_t(n) / sizeof(double) - 1];
-      const bool closed = n == 0 || (n < 0 && errno != EINTR && errno != EAGAIN);
-      if (closed && ended < 0) ended = pids[k];
+
+    b.poll_workers(1000);
+    const auto now = Clock::now();
+    for (WorkerProcess& w : b.workers) {
+      while (auto m = w.reader.next()) {
+        w.last_heard = now;
+        switch (m->type) {
+          case channel::Type::kReady:
+            w.ready = true;
+            break;
+          case channel::Type::kPrepareFailed:
+            b.cannot_prepare = m->payload;
+            break;
+          case channel::Type::kProgress:
+            w.sim_s = channel::unpack_double(m->payload);
+            if (b.options.on_progress && w.item) b.options.on_progress(*w.item, w.pid, w.sim_s);
+            break;
+          case channel::Type::kFinished:
+            if (!w.item) break;
+            try {
+              finish(w, parse_finished(b.items[*w.item], m->payload));
+            } catch (const std::exception& e) {
+              finish(w, failed_run(*b.items[*w.item].run, std::string("error: unreadable result: ") + e.what()));
+            }
+            break;
+          case channel::Type::kFailed:
+            if (w.item) finish(w, failed_run(*b.items[*w.item].run, "error: " + m->payload));
+            break;
+          case channel::Type::kRun:
+            break;
+        }
+      }
+      const double silent_s = std::chrono::duration<double>(now - w.last_heard).count();
+      if (w.item && !w.gone && !w.killed_as_hung && silent_s > b.options.stall_timeout_s) {
+        ::kill(w.pid, SIGKILL);
+        w.killed_as_hung = true;
+      }
+    }
+    // Gone workers: their run fails with the reason, and a fresh worker
+    // takes their place while there is work left.
+    std::size_t replacements = 0;
+    for (auto it = b.workers.begin(); it != b.workers.end();) {
+      if (!it->gone && !(b.cannot_prepare && !it->ready)) {
+        ++it;
+        continue;
+      }
+      const std::string why = b.reap(*it);
+      if (it->item) finish(*it, failed_run(*b.items[*it->item].run, why));
+      it = b.workers.erase(it);
+      ++replacements;
+    }
+    if (!b.cannot_prepare) {
+      for (; replacements > 0 && b.next < b.todo.size(); --replacements) b.spawn();
     }
     double running_sim_s = 0;
-    for (const auto& [pid, child] : children) running_sim_s += child.sim_s;
+    for (const WorkerProcess& w : b.workers) running_sim_s += w.item ? w.sim_s : 0.0;
     progress.running(running_sim_s);
-    if (ended < 0) continue;
-    int status = 0;
-    while (::waitpid(ended, &status, 0) < 0 && errno == EINTR) {
-    }
-    const std::size_t i = children[ended].run;
-    ::close(children[ended].progress_fd);
-    children.erase(ended);
-    const fs::path run_dir = dir / runs[i].id;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(run_dir / "result.json")) {
-      try {
-        results[i] = read_result_json(run_dir / "result.json");
-      } catch (const std::exception& e) {
-        results[i] = failed_run(runs[i], std::string("error: unreadable result: ") + e.what());
-      }
-    } else if (WIFSIGNALED(status)) {
-      results[i] = failed_run(runs[i], "error: crashed (signal " + std::to_string(WTERMSIG(status)) + ", " +
-                                           strsignal(WTERMSIG(status)) + ")");
-    } else {
-      const std::string message = read_error(run_dir);
-      results[i] = failed_run(runs[i], "error: " + (message.empty() ? "exit status " + std::to_string(WEXITSTATUS(status)) : message));
-    }
-    progress.finished(results[i], false);
   }
+}
+
+std::vector<RunResult> run_batch(const std::vector<BatchItem>& items, const BatchOptions& options,
+                                 const SegmenterFactory& make_segmenter) {
+  std::vector<RunResult> results(items.size());
+  Batch batch(items, options, make_segmenter);
+  batch.run([&](std::size_t i, RunResult&& r, bool) { results[i] = std::move(r); });
   return results;
 }
 

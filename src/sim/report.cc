@@ -111,6 +111,12 @@ json software_json() {
   return {{"name", "lavender"}, {"version", LAVENDER_VERSION}, {"commit", LAVENDER_GIT_COMMIT}};
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(); }
 
 std::vector<const RunResult*> by_index(const std::vector<RunResult>& runs) {
@@ -172,15 +178,16 @@ std::string success_rate_text(int successes, int runs) {
   return std::to_string(successes) + "/" + std::to_string(runs) + " (" + fixed(pct, 0) + " %)";
 }
 
-void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, int every_n_ticks) {
-  if (every_n_ticks < 1) throw std::invalid_argument("write_run_files: every_n_ticks must be >= 1");
+RunFileTexts run_file_texts(const RunResult& r, int every_n_ticks) {
+  if (every_n_ticks < 1) throw std::invalid_argument("run_file_texts: every_n_ticks must be >= 1");
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < r.trajectory.size(); i += every_n_ticks) rows.push_back(i);
   if (!r.trajectory.empty() && rows.back() != r.trajectory.size() - 1) rows.push_back(r.trajectory.size() - 1);
 
-  std::string csv_text =
+  RunFileTexts out;
+  out.trajectory_csv =
       "t_s,x,y,z,yaw,v_cmd,omega_cmd,v_meas,omega_meas,s_m,lateral_m,cluster_first,cluster_last,d_px,end_of_row\n";
-  std::string tum = "# timestamp tx ty tz qx qy qz qw\n";
+  out.trajectory_tum = "# timestamp tx ty tz qx qy qz qw\n";
   char line[512];
   for (std::size_t i : rows) {
     const Sample& s = r.trajectory[i];
@@ -188,14 +195,13 @@ void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, i
     std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%d,%.3f,%d\n", s.t_s,
                   s.position.x(), s.position.y(), s.position.z(), s.pose.yaw, s.v_cmd, s.omega_cmd, s.v_meas,
                   s.omega_meas, s.s_m, s.lateral_m, s.cluster_first, s.cluster_last, s.d_px, s.end_of_row ? 1 : 0);
-    csv_text += line;
+    out.trajectory_csv += line;
     const Eigen::Quaterniond q = s.orientation.normalized();
     std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", s.t_s, s.position.x(),
                   s.position.y(), s.position.z(), q.x(), q.y(), q.z(), q.w());
-    tum += line;
+    out.trajectory_tum += line;
   }
 
-  std::string events;
   for (const Event& e : r.events) {
     json j = {{"t_s", e.t_s}, {"type", e.type}};
     if (e.data.is_object()) {
@@ -203,17 +209,29 @@ void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, i
     } else if (!e.data.is_null()) {
       j["data"] = e.data;
     }
-    events += j.dump() + "\n";
+    out.events_jsonl += j.dump() + "\n";
   }
+  out.result_json = result_json(r).dump(2) + "\n";
+  return out;
+}
 
-  io::write_file_atomic(run_dir / "trajectory.csv", csv_text);
-  io::write_file_atomic(run_dir / "trajectory.tum", tum);
-  io::write_file_atomic(run_dir / "events.jsonl", events);
-  io::write_file_atomic(run_dir / "result.json", result_json(r).dump(2) + "\n");
+void write_run_files(const std::filesystem::path& run_dir, const RunFileTexts& texts) {
+  io::write_file_atomic(run_dir / "trajectory.csv", texts.trajectory_csv);
+  io::write_file_atomic(run_dir / "trajectory.tum", texts.trajectory_tum);
+  io::write_file_atomic(run_dir / "events.jsonl", texts.events_jsonl);
+  io::write_file_atomic(run_dir / "result.json", texts.result_json);
+}
+
+void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, int every_n_ticks) {
+  write_run_files(run_dir, run_file_texts(r, every_n_ticks));
 }
 
 std::vector<Sample> read_trajectory_csv(const std::filesystem::path& file) {
-  std::istringstream in(io::read_file(file));
+  return parse_trajectory_csv(io::read_file(file), file);
+}
+
+std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::filesystem::path& file) {
+  std::istringstream in(text);
   std::string line;
   std::vector<std::string> header, cells;
   if (!std::getline(in, line) || !csv::split(line, header)) throw InputError(file.string() + ": no header row");
@@ -268,6 +286,9 @@ json result_json(const RunResult& r) {
   json m, t;
   visit_metrics(r.metrics, [&](const char* k, const auto& v) { m[k] = v; });
   visit_timing(r.timing, [&](const char* k, const auto& v) { t[k] = v; });
+  json setup;
+  visit_setup_parts(r.timing.setup, [&](const char* k, double v) { setup[k] = v; });
+  t["setup"] = setup;
   j["metrics"] = m;
   j["timing"] = t;
   j["config_used"] = r.config_used;
@@ -276,9 +297,13 @@ json result_json(const RunResult& r) {
 }
 
 RunResult read_result_json(const std::filesystem::path& file) {
+  return parse_result_json(io::read_file(file), file);
+}
+
+RunResult parse_result_json(const std::string& text, const std::filesystem::path& file) {
   json j;
   try {
-    j = json::parse(io::read_file(file));
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(file.string() + ": not valid JSON: " + e.what());
   }
@@ -291,7 +316,10 @@ RunResult read_result_json(const std::filesystem::path& file) {
   if (!o) top.fail("outcome", "must be an outcome name (success, collision, ...)", outcome);
   r.outcome = *o;
   visit_metrics(r.metrics, FieldReader(file, top.at("metrics"), "metrics."));
-  visit_timing(r.timing, FieldReader(file, top.at("timing"), "timing."));
+  const FieldReader timing(file, top.at("timing"), "timing.");
+  visit_timing(r.timing, timing);
+  // Results written before the set-up was split have its total only.
+  if (top.at("timing").contains("setup")) visit_setup_parts(r.timing.setup, FieldReader(file, timing.at("setup"), "timing.setup."));
   r.config_used = top.at("config_used");
   return r;
 }
@@ -320,6 +348,8 @@ json summary_json(const std::vector<RunResult>& runs, const json& config_given, 
   const BatchStats st = batch_stats(runs);
   json per_run = json::array();
   Timing sum;
+  json setup_parts = json::object();
+  std::vector<double> setup_ms;
   for (const RunResult* r : by_index(runs)) {
     per_run.push_back(run_entry(*r));
     const Timing& t = r->timing;
@@ -329,6 +359,8 @@ json summary_json(const std::vector<RunResult>& runs, const json& config_given, 
     sum.physics_s += t.physics_s;
     sum.output_s += t.output_s;
     sum.setup_s += t.setup_s;
+    visit_setup_parts(t.setup, [&](const char* k, double v) { setup_parts[k] = setup_parts.value(k, 0.0) + v; });
+    setup_ms.push_back(1000.0 * t.setup_s);
     sum.frames += t.frames;
     sum.ticks += t.ticks;
   }
@@ -354,7 +386,12 @@ json summary_json(const std::vector<RunResult>& runs, const json& config_given, 
   j["per_run"] = per_run;
   j["config_given"] = config_given;
   j["config_used"] = config_used;
-  j["timing"] = {{"frames", sum.frames}, {"ticks", sum.ticks}, {"ms_per_frame", ms_per_frame}, {"seconds", seconds}};
+  j["timing"] = {{"frames", sum.frames},
+                 {"ticks", sum.ticks},
+                 {"ms_per_frame", ms_per_frame},
+                 {"seconds", seconds},
+                 {"setup_seconds", setup_parts},
+                 {"setup_ms_median", setup_ms.empty() ? json() : json(median(setup_ms))}};
   j["software"] = software_json();
   return j;
 }

@@ -21,6 +21,12 @@ constexpr std::array<std::pair<Outcome, const char*>, 8> kNames{{
 
 }  // namespace
 
+double SetupTiming::total() const {
+  double sum = 0;
+  visit_setup_parts(*this, [&](const char*, double part) { sum += part; });
+  return sum;
+}
+
 const char* outcome_name(Outcome o) {
   for (const auto& [outcome, name] : kNames) {
     if (outcome == o) return name;

@@ -115,7 +115,8 @@ RunState start_run(const World& world, const RunPlan& plan) {
   for (int k = 0; k < static_cast<int>(0.25 * p.physics.rate_hz); ++k) run.physics->step();
   run.result.events.push_back(
       {0.0, "start", {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}, {"corridor", plan.corridor}}});
-  run.result.timing.setup_s = seconds_since(wall0);
+  run.result.timing.setup.start_s = seconds_since(wall0);
+  run.result.timing.setup_s = run.result.timing.setup.total();
   return run;
 }
 

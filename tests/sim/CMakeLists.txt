@@ -10,3 +10,4 @@ lavender_test(mount_test SOURCES mount_test.cc DEPS lavender_physics lavender_re
 lavender_test(monitors_test SOURCES monitors_test.cc DEPS lavender_sim)
 lavender_test(latency_queue_test SOURCES latency_queue_test.cc DEPS lavender_sim)
 lavender_test(stages_test SOURCES stages_test.cc DEPS lavender_sim)
+lavender_test(worker_test SOURCES worker_test.cc DEPS lavender_sim lavender_testing)

@@ -54,7 +54,8 @@ inline RunResult fake_run(int index, double rmse_m, double path_m, bool success 
   }
   r.sim_seconds = r.trajectory.back().t_s;
   r.wall_seconds = r.sim_seconds / 20;
-  r.timing = {0.5, 0.25, 0.01, 0.125, 0.0625, 1.0, 100, n};
+  r.timing = {.render_s = 0.5, .segment_s = 0.25, .control_s = 0.01, .physics_s = 0.125, .output_s = 0.0625,
+              .setup_s = 1.0, .setup = {.field_s = 0.75, .start_s = 0.25}, .frames = 100, .ticks = n};
   r.events.push_back({1.5, "brush", {{"instance", 3}}});
   r.events.push_back({r.sim_seconds, "termination", {{"reason", r.reason}, {"type", "clash"}}});
   r.config_used = {{"controller", {{"window", 3}, {"v_max", 0.5}}}, {"seed", r.seed}};

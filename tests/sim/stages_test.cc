@@ -19,7 +19,7 @@ struct Fixture {
   RunPlan plan = make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=1"}).variants.at(0).runs.at(0);
   std::shared_ptr<const World> world = load_world(plan.params.world, plan.params.robot, plan.seed);
   render::Context context;
-  render::Scene scene{context, world->field, world->meshes, plan.params.render};
+  render::Scene scene{context, world->field, *world->meshes, plan.params.render};
   render::View view{scene};
   std::unique_ptr<perception::Segmenter> segmenter = perception::make_basic_segmenter(plan.params.perception);
 };

@@ -52,10 +52,20 @@ std::string success_rate_text(int successes, int runs);
 // Throws std::invalid_argument for every_n_ticks < 1.
 void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, int every_n_ticks);
 
+// The same files' contents, for a caller that also sends them elsewhere (a
+// worker to its parent, batch.h), and writing them.
+struct RunFileTexts {
+  std::string trajectory_csv, trajectory_tum, events_jsonl, result_json;
+};
+RunFileTexts run_file_texts(const RunResult& r, int every_n_ticks);
+void write_run_files(const std::filesystem::path& run_dir, const RunFileTexts& texts);
+
 // Reads trajectory.csv back (the rows it holds, at 6 decimals): for plots of
 // runs that finished in another process. InputError naming the file when a
 // column is missing or a cell is not a number.
 std::vector<Sample> read_trajectory_csv(const std::filesystem::path& file);
+// The same from the file's text; `file` names it in errors.
+std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::filesystem::path& file);
 
 // Everything in the RunResult except its trajectory and events, plus the
 // software's name, version and git commit: enough to resume a batch without the run.
@@ -64,6 +74,8 @@ nlohmann::json result_json(const RunResult& r);
 // malformed. read_result_json(f) equals r, trajectory and events aside
 // (non-finite numbers come back as NaN: JSON writes them as null).
 RunResult read_result_json(const std::filesystem::path& file);
+// The same from the file's text; `file` names it in errors.
+RunResult parse_result_json(const std::string& text, const std::filesystem::path& file);
 
 // The per_run object of summary.json: test (index + 1), id, type, seed,
 // corridor, path_m, rmse_m (null without samples), rmse_samples, success,
@@ -75,7 +87,10 @@ nlohmann::json run_entry(const RunResult& r);
 // batch's, given), real_time_factor (sim / wall; null for wall <= 0),
 // per_run (run_entry in index order), config_given, config_used, timing
 // ({frames, ticks, ms_per_frame: {render, segment, control, physics, output},
-// seconds: {the same and setup}}, summed over runs) and software {name, version, commit}.
+// seconds: {the same and setup}, setup_seconds: {context_s, field_s, ...: the
+// set-up's parts, result.h's SetupTiming}, summed over runs, and
+// setup_ms_median: a run's set-up, the median over runs}) and software
+// {name, version, commit}.
 nlohmann::json summary_json(const std::vector<RunResult>& runs, const nlohmann::json& config_given,
                             const nlohmann::json& config_used, double wall_seconds);
 

@@ -68,9 +68,41 @@ struct Metrics {
   int brushes = 0;                // canopy brushes (not failures)
 };
 
+// Where a run's set-up went, in seconds. A long-lived worker (worker.h)
+// keeps what it built for earlier runs: a part it found built costs ~0.
+struct SetupTiming {
+  double context_s = 0;    // the EGL context and shader programs
+  double field_s = 0;      // generating the field
+  double robot_s = 0;      // loading the URDF
+  double meshes_s = 0;     // loading the plant meshes
+  double physics_s = 0;    // the field's static physics scene
+  double upload_s = 0;     // the render Scene: its tables and GPU upload
+  double segmenter_s = 0;  // building the segmenter (loading weights)
+  double view_s = 0;       // the run's View
+  double start_s = 0;      // the run's physics world, start pose and settling
+  double total() const;
+};
+
+// Each part of a SetupTiming by its result.json key, in a fixed order:
+// f("context_s", s.context_s), f("field_s", s.field_s), ...
+template <class S, class F>
+void visit_setup_parts(S& s, F&& f) {
+  f("context_s", s.context_s);
+  f("field_s", s.field_s);
+  f("robot_s", s.robot_s);
+  f("meshes_s", s.meshes_s);
+  f("physics_s", s.physics_s);
+  f("upload_s", s.upload_s);
+  f("segmenter_s", s.segmenter_s);
+  f("view_s", s.view_s);
+  f("start_s", s.start_s);
+}
+
 // Where the wall-clock time of a run went, in seconds.
 struct Timing {
-  double render_s = 0, segment_s = 0, control_s = 0, physics_s = 0, output_s = 0, setup_s = 0;
+  double render_s = 0, segment_s = 0, control_s = 0, physics_s = 0, output_s = 0;
+  double setup_s = 0;             // setup.total()
+  SetupTiming setup;
   int frames = 0;                 // camera frames processed
   std::int64_t ticks = 0;         // physics steps
 };

@@ -17,7 +17,9 @@ namespace lavender::sim {
 
 struct World {
   field::Field field;
-  mesh::ModelMeshes meshes;
+  // Shared: every field of one world file has the same models, and a worker
+  // keeps them loaded across its runs (worker.h). Empty for validation only.
+  std::shared_ptr<const mesh::ModelMeshes> meshes;
   physics::RobotModel robot;
   // Built by load_world. A World made by hand may leave it empty: each run
   // then builds its own from the field.
