@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include "channel.h"
@@ -48,6 +49,11 @@ void run_item(Worker& worker, const BatchItem& item, int fd) {
 
 void worker_main(int fd, const std::vector<BatchItem>& items, const std::vector<const RunPlan*>& prepare,
                  const SegmenterFactory& make_segmenter, std::size_t fields) {
+  // Frames, masks and histograms are allocated and freed every frame; with
+  // glibc's defaults the larger ones are mapped and unmapped each time and
+  // their pages faulted in again. Keep them on the heap and the heap whole.
+  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);  // the network's settings (nn/model.h)
   // The process ends with _exit, never leaving this scope: tearing down GL
   // and torch state at exit buys nothing.
   Worker worker(make_segmenter, fields);
