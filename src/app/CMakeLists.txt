@@ -7,7 +7,7 @@ target_link_libraries(lavender PRIVATE lavender_nn)
 # lavender render: the camera (EGL).
 target_sources(lavender PRIVATE cmd_render.cc)
 target_link_libraries(lavender PRIVATE lavender_render)
-# lavender run and regress: the closed loop, its results and their regression.
-target_sources(lavender PRIVATE cmd_regress.cc cmd_run.cc)
+# lavender run, merge and regress: the closed loop, its results, shards and their regression.
+target_sources(lavender PRIVATE cmd_regress.cc cmd_run.cc cmd_merge.cc)
 target_link_libraries(lavender PRIVATE lavender_sim)
 install(TARGETS lavender RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -50,6 +50,12 @@ double Args::double_value_or(const std::string& name, double fallback) const {
 ArgParser::ArgParser(std::string command, std::string summary)
     : command_(std::move(command)), summary_(std::move(summary)) {}
 
+ArgParser& ArgParser::positionals(std::string name, std::string help) {
+  positional(std::move(name), std::move(help), true);
+  variadic_ = true;
+  return *this;
+}
+
 ArgParser& ArgParser::positional(std::string name, std::string help, bool required) {
   positionals_.push_back({std::move(name), std::move(help), required});
   return *this;
@@ -78,6 +84,7 @@ std::string ArgParser::help() const {
   std::ostringstream out;
   out << "usage: lavender " << command_;
   for (const auto& p : positionals_) out << (p.required ? " " : " [") << p.name << (p.required ? "" : "]");
+  if (variadic_) out << "...";
   out << " [options]\n\n" << summary_ << "\n";
   if (!positionals_.empty()) out << "\narguments:\n";
   for (const auto& p : positionals_) out << "  " << p.name << "\n      " << p.help << "\n";
@@ -131,7 +138,7 @@ std::optional<Args> ArgParser::parse(const std::vector<std::string>& argv) const
   if (args.positional_.size() < required) {
     throw InputError(who + ": missing argument " + positionals_[args.positional_.size()].name + " (see --help)");
   }
-  if (args.positional_.size() > positionals_.size()) {
+  if (!variadic_ && args.positional_.size() > positionals_.size()) {
     throw InputError(who + ": unexpected argument " + args.positional_[positionals_.size()]);
   }
   return args;

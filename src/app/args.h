@@ -31,6 +31,8 @@ class ArgParser {
  public:
   ArgParser(std::string command, std::string summary);
   ArgParser& positional(std::string name, std::string help, bool required = true);
+  // One or more positionals after the others, all named `name`.
+  ArgParser& positionals(std::string name, std::string help);
   ArgParser& option(std::string name, std::string metavar, std::string help);    // --name VALUE, once
   ArgParser& repeated(std::string name, std::string metavar, std::string help);  // --name VALUE, many
   ArgParser& flag(std::string name, std::string help);                           // --name
@@ -52,6 +54,7 @@ class ArgParser {
   std::string command_, summary_;
   std::vector<Spec> options_;
   std::vector<Positional> positionals_;
+  bool variadic_ = false;  // the last positional takes any number >= 1
 };
 
 }  // namespace lavender::app

@@ -8,6 +8,7 @@
 
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
+#include "lavender/sim/shard.h"
 #include "lavender/field/spec.h"
 #include "lavender/physics/urdf_model.h"
 
@@ -228,6 +229,23 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
     plan.variants.push_back(std::move(variant));
   }
   return plan;
+}
+
+PlanOutline outline_of(const Plan& plan) {
+  PlanOutline o{plan.name, plan.config_given, plan.config_used, plan.sweep_keys, {}};
+  for (const Variant& v : plan.variants) {
+    OutlineVariant& ov = o.variants.emplace_back(OutlineVariant{v.id, v.values, {}});
+    for (const RunPlan& r : v.runs) ov.runs.push_back({r.id, r.seed});
+  }
+  return o;
+}
+
+std::string plan_hash(const Plan& plan) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Variant& v : plan.variants) {
+    for (const RunPlan& r : v.runs) runs.push_back({{"variant", v.id}, {"id", r.id}, {"config_used", r.config_used}});
+  }
+  return fingerprint(nlohmann::json{{"name", plan.name}, {"runs", runs}}.dump());
 }
 
 }  // namespace lavender::sim

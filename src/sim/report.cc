@@ -107,9 +107,6 @@ class FieldReader {
   std::string prefix_;
 };
 
-json software_json() {
-  return {{"name", "lavender"}, {"version", LAVENDER_VERSION}, {"commit", LAVENDER_GIT_COMMIT}};
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -150,6 +147,10 @@ std::string md_cell(std::string s) {
 }
 
 }  // namespace
+
+json software_json() {
+  return {{"name", "lavender"}, {"version", LAVENDER_VERSION}, {"commit", LAVENDER_GIT_COMMIT}};
+}
 
 BatchStats batch_stats(const std::vector<RunResult>& runs) {
   BatchStats st;

@@ -8,3 +8,6 @@ set_tests_properties(install_test PROPERTIES LABELS install TIMEOUT 600 ENVIRONM
 
 # `lavender run`: segmenters checked before any run, sweeps on shared workers, --resume.
 lavender_test(run_cli_test SOURCES run_cli_test.cc DEPS lavender_testing)
+
+# Sharded sweeps and lavender merge.
+lavender_test(merge_cli_test SOURCES merge_cli_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "lavender/sim/outline.h"
 #include "lavender/sim/run.h"
 
 namespace lavender::sim {
@@ -36,5 +37,12 @@ struct Plan {
 // URDF that physics::load_urdf refuses (each distinct URDF is loaded once:
 // its values, meshes and wheels). The nn weights are the caller's to load.
 Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets);
+
+// What the reports need of the plan (outline.h).
+PlanOutline outline_of(const Plan& plan);
+
+// A fingerprint of everything the runs will do: every run's configuration
+// as used, in plan order (shard.h). Equal plans, equal hashes.
+std::string plan_hash(const Plan& plan);
 
 }  // namespace lavender::sim

@@ -67,6 +67,9 @@ std::vector<Sample> read_trajectory_csv(const std::filesystem::path& file);
 // The same from the file's text; `file` names it in errors.
 std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::filesystem::path& file);
 
+// The program's name, version and git commit, as results record them.
+nlohmann::json software_json();
+
 // Everything in the RunResult except its trajectory and events, plus the
 // software's name, version and git commit: enough to resume a batch without the run.
 nlohmann::json result_json(const RunResult& r);

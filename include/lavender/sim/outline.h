@@ -1,0 +1,48 @@
+// What the reports of a plan need to know of it, apart from the results:
+// its name, its configuration as given and as used, the swept keys, and
+// each variant's folder, values and runs. Plain data, with a JSON form, so
+// that results can be reported (and shards merged, shard.h) without the
+// scenario file, the world or the loop.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace lavender::sim {
+
+struct OutlineRun {
+  std::string id;          // the run's folder name
+  std::uint64_t seed = 0;
+};
+
+struct OutlineVariant {
+  std::string id;          // "" without a sweep, else "variant_000"...
+  std::vector<std::pair<std::string, std::string>> values;  // the swept keys' values, as written
+  std::vector<OutlineRun> runs;
+};
+
+struct PlanOutline {
+  std::string name;
+  nlohmann::json config_given, config_used;
+  std::vector<std::string> sweep_keys;
+  std::vector<OutlineVariant> variants;
+
+  bool swept() const { return !sweep_keys.empty(); }
+  std::size_t run_count() const;
+  // A variant's folder under `out`, and a run's.
+  std::filesystem::path variant_dir(const std::filesystem::path& out, std::size_t variant) const;
+  std::filesystem::path run_dir(const std::filesystem::path& out, std::size_t variant, std::size_t run) const;
+  // The title of a variant's table: the plan's name and the variant's values.
+  std::string title(std::size_t variant) const;
+};
+
+nlohmann::json outline_json(const PlanOutline& outline);
+// Throws InputError naming `file` and the key when `j` is not an outline_json.
+PlanOutline outline_from_json(const nlohmann::json& j, const std::filesystem::path& file);
+
+}  // namespace lavender::sim
