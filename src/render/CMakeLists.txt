@@ -7,7 +7,7 @@ lavender_module(render
     # the camera, lighting and quality settings, sensor noise
     camera.cc on_terrain.cc lighting.cc params.cc noise.cc field_meshes.cc
     # the CPU parts of a frame: no GL
-    far_mesh.cc terrain_chunks.cc scene_tables.cc culling.cc projection.cc
+    far_mesh.cc terrain_chunks.cc scene_tables.cc culling.cc projection.cc readback.cc
     # GL: the three lifetimes and the frame's passes
     egl_context.cc gl.cc context.cc scene.cc view.cc renderer.cc
   DEPS lavender_field lavender_mesh lavender_perception lavender_config lavender_common lavender_geometry

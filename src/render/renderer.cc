@@ -14,6 +14,7 @@
 #include "lavender/render/view.h"
 #include "light_terms.h"
 #include "projection.h"
+#include "readback.h"
 
 namespace lavender::render {
 
@@ -155,25 +156,13 @@ RgbdFrame read_back(ViewGpu& g, const CameraParams& camera, double near, double 
   if (colour) frame.rgb.create(h, w, CV_8UC3);
   frame.depth_m.create(h, w, CV_32F);
   frame.label.create(h, w, CV_8U);
-  const double lo = camera.depth_min_m, hi = camera.depth_max_m;
+  const DepthDecode decode{near, far, camera.depth_min_m, camera.depth_max_m};
   for (int r = 0; r < h; ++r) {
     // GL's rows run bottom-up.
     const std::size_t src = std::size_t(h - 1 - r) * w;
     std::copy_n(g.labels.data() + src, w, frame.label.ptr<std::uint8_t>(r));
-    if (colour) {
-      auto* rgb = frame.rgb.ptr<std::uint8_t>(r);
-      const std::uint8_t* p = g.rgba.data() + 4 * src;
-      for (int c = 0; c < w; ++c) {
-        rgb[3 * c] = p[4 * c];
-        rgb[3 * c + 1] = p[4 * c + 1];
-        rgb[3 * c + 2] = p[4 * c + 2];
-      }
-    }
-    auto* dep = frame.depth_m.ptr<float>(r);
-    for (int c = 0; c < w; ++c) {
-      const double z = depth_from_window(g.depth[src + c], near, far);
-      dep[c] = (z >= lo && z <= hi) ? static_cast<float>(z) : 0.0f;
-    }
+    if (colour) rgba_row_to_rgb(g.rgba.data() + 4 * src, w, frame.rgb.ptr<std::uint8_t>(r));
+    decode_depth_row(g.depth.data() + src, w, decode, frame.depth_m.ptr<float>(r));
   }
   return frame;
 }

@@ -3,6 +3,7 @@
 lavender_test(render_cpu_test
   SOURCES camera_test.cc lighting_test.cc params_test.cc far_mesh_test.cc scene_tables_test.cc
           terrain_chunks_test.cc culling_test.cc light_terms_test.cc projection_test.cc
+          readback_test.cc
   DEPS lavender_render)
 # The renderer on a real EGL context (llvmpipe without a GPU).
 lavender_test(render_test
