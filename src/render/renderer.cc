@@ -116,8 +116,10 @@ void use_lit_program(const Programs& p, const Eigen::Matrix4f& view_proj, const 
   glBindTexture(GL_TEXTURE_2D, shadow_tex);
 }
 
-// Sky where nothing was drawn: on the far plane, depth test only. Its label
-// is the clear value, so the depth-and-labels pass skips it.
+// Sky where nothing was drawn: on the far plane, depth test only, its
+// colour and label on every such pixel (a frame with colour clears only
+// depth). Its label is the depth-and-labels pass's clear value, so that
+// pass skips it.
 void draw_sky(const Programs& p, const Eigen::Matrix3d& axes, const CameraParams& camera, const LightTerms& light) {
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
@@ -235,11 +237,12 @@ RgbdFrame View::render(const Eigen::Isometry3d& world_from_camera, const CameraP
   const GLenum all_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   const GLenum label_buffers[] = {GL_NONE, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, colour ? all_buffers : label_buffers);
-  const GLfloat black[] = {0, 0, 0, 1};
+  // With colour, the sky's full-screen triangle writes colour and label to
+  // every pixel that nothing nearer covers, the rest are drawn over: only
+  // depth needs clearing. Without, the cleared label is the sky's.
   const GLuint sky_label[] = {static_cast<GLuint>(Label::kSky), 0, 0, 0};
   const GLfloat far_depth = 1.0f;
-  if (colour) glClearBufferfv(GL_COLOR, 0, black);
-  glClearBufferuiv(GL_COLOR, 1, sky_label);
+  if (!colour) glClearBufferuiv(GL_COLOR, 1, sky_label);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
   glDepthFunc(GL_LESS);
   GLint label_uniform = p.l_label;
