@@ -3,13 +3,17 @@
 // middle corridor. Counters are the last frame's, shadow_tris the mean.
 // Target on a 2-core CPU with llvmpipe: <= 3 ms at 224 x 224; depth_labels:1
 // is the depth-and-labels frame (RenderOutputs::kDepthLabels) that the oracle
-// segmenter's closed loop uses.
+// segmenter's closed loop uses. BM_ReadbackDecode times the readback's CPU
+// conversions alone (no GL): steadier than a frame on a shared machine.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "../src/render/projection.h"
+#include "../src/render/readback.h"
 #include "lavender/field/generator.h"
 #include "lavender/render/renderer.h"
 
@@ -89,6 +93,39 @@ BENCHMARK(BM_RenderFrame)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()  // llvmpipe draws on its own threads too
     ->UseRealTime()
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+// The readback's conversions of a w x h frame, rows flipped as the readback
+// flips them: depth decoded, and with rgb:1 the colour's alpha dropped.
+void BM_ReadbackDecode(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  const bool rgb = state.range(2) != 0;
+  const render::CameraParams camera;
+  const render::DepthDecode decode{render::near_plane_m(camera), render::RenderParams{}.far_m, camera.depth_min_m,
+                                   camera.depth_max_m};
+  // Window depths over the whole range, the far plane (sky) among them.
+  std::vector<float> window(std::size_t(w) * h);
+  for (std::size_t i = 0; i < window.size(); ++i) window[i] = i % 7 == 0 ? 1.0f : 0.99f + 0.01f * float(i % 997) / 997;
+  std::vector<std::uint8_t> rgba(window.size() * 4, 128);
+  std::vector<float> metres(window.size());
+  std::vector<std::uint8_t> colour(window.size() * 3);
+  for (auto _ : state) {
+    for (int r = 0; r < h; ++r) {
+      const std::size_t src = std::size_t(h - 1 - r) * w, dst = std::size_t(r) * w;
+      render::decode_depth_row(window.data() + src, w, decode, metres.data() + dst);
+      if (rgb) render::rgba_row_to_rgb(rgba.data() + 4 * src, w, colour.data() + 3 * dst);
+    }
+    benchmark::DoNotOptimize(metres.data());
+    benchmark::DoNotOptimize(colour.data());
+  }
+}
+
+BENCHMARK(BM_ReadbackDecode)
+    ->ArgNames({"w", "h", "rgb"})
+    ->Args({224, 224, 1})
+    ->Args({224, 224, 0})
+    ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
