@@ -67,7 +67,7 @@ add_subdirectory(tools)
 
 if(LAVENDER_BUILD_TESTS)
   add_subdirectory(tests/testing)
-  foreach(module IN LISTS LAVENDER_MODULES ITEMS app layering)
+  foreach(module IN LISTS LAVENDER_MODULES ITEMS app layering cluster)
     if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${module}/CMakeLists.txt)
       add_subdirectory(tests/${module})
     endif()

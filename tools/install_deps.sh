@@ -20,6 +20,11 @@ packages=(
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks
   clang libclang-rt-14-dev           # fuzz targets: clang 14 with libFuzzer, ASan and UBSan (tools/fuzz.sh)
+  # Slurm and munge for tools/slurm_submit.sh and the one-node cluster test
+  # (tests/cluster, label cluster), which starts its own daemons. Under
+  # systemd the packages start munge's service too (slurmd's and slurmctld's
+  # fail for want of /etc/slurm/slurm.conf); neither is needed.
+  slurmctld slurmd slurm-client munge
 )
 
 SUDO=""
