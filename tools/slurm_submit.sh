@@ -146,7 +146,7 @@ BATCH
 merge_id=${merge_out%%;*}
 
 cat <<EOF_REPORT
-slurm_submit: $name: $shards shards x $cpus CPUs
+slurm_submit: $name: $shards shards x $cpus CPU(s)
   shard array: $array_id (task T runs shard T+1, writes $out/shards/T+1)
   merge job:   $merge_id (after the array ends, writes $out)
   Slurm logs:  $out/slurm/array_${array_id}_T.out, $out/slurm/merge_${merge_id}.out

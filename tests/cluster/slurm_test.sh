@@ -74,8 +74,8 @@ stop_daemon() {  # name pid: SIGTERM, wait up to 15 s, then SIGKILL; reaps it
 
 show_logs() {
   local f
-  for f in "$tmp"/log/*.log "$tmp"/sharded/slurm/*.out; do
-    [ -f "$f" ] || continue
+  for f in "$tmp"/log/* "$tmp"/sharded/slurm/*.out; do
+    [ -s "$f" ] || continue
     echo "----- ${f#"$tmp"/} (last 40 lines)"
     tail -n 40 "$f"
   done
@@ -116,12 +116,12 @@ mungekey -c -k "$tmp/munge/munge.key"
 socket=$tmp/munge/munge.socket
 munged -F --socket="$socket" --key-file="$tmp/munge/munge.key" \
   --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/log/munged.log" \
-  --seed-file="$tmp/munge/munged.seed" >"$tmp/log/munged.stdout" 2>&1 &
+  --seed-file="$tmp/munge/munged.seed" >>"$tmp/log/munged.log" 2>&1 &  # -F logs to stderr
 munged_pid=$!
 end=$((SECONDS + 10))
 while [ "$SECONDS" -lt "$end" ]; do
   [ -S "$socket" ] && break
-  alive "$munged_pid" || fail "munged exited: $(tail -n 5 "$tmp/log/munged.stdout")"
+  alive "$munged_pid" || fail "munged exited: $(tail -n 5 "$tmp/log/munged.log")"
   sleep 0.1
 done
 [ -S "$socket" ] || fail "munged made no socket in 10 s"
@@ -216,7 +216,7 @@ done
 [ -z "$active" ] || fail "jobs still active after 180 s: $(timeout 10 squeue -h -j "$array_id,$merge_id" -t all)"
 elapsed=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$start" "$(date +%s.%N)")
 
-timeout 10 squeue -h -t all -j "$array_id,$merge_id" -o '%i %j %T %r' | sed 's/^/slurm_test:   /'
+timeout 10 squeue -h -t all -j "$array_id,$merge_id" -o '%i %j %T start %S end %e' | sed 's/^/slurm_test:   /'
 for t in 0 1 2; do
   st=$(job_field "${array_id}_$t" JobState) ec=$(job_field "${array_id}_$t" ExitCode)
   [ "$st" = COMPLETED ] && [ "$ec" = 0:0 ] || fail "shard task $t: state $st, exit code $ec"
@@ -235,7 +235,7 @@ timeout 120 "$lavender" run "$scenario" -j 2 --out "$tmp/plain" >"$tmp/log/plain
 
 python3 - "$tmp/plain" "$tmp/sharded" <<'PY'
 """The merged sweep equals the unsharded one: tables, sweep.csv and every
-trajectory byte for byte; summary.json and result.json equal but for
+trajectory and plot byte for byte; summary.json and result.json equal but for
 wall-clock and timing fields."""
 import json, pathlib, sys
 
@@ -277,7 +277,9 @@ def files(root, pattern):
 checked = {"byte-identical": 0, "json": 0}
 for pattern in ("table.csv", "table.md", "sweep.csv", "variant_*/table.csv", "variant_*/table.md",
                 "variant_*/run_*/trajectory.csv", "variant_*/run_*/trajectory.tum",
-                "variant_*/run_*/events.jsonl"):
+                "variant_*/run_*/events.jsonl",
+                # the plots too: the merge draws them from the same numbers
+                "*.png", "variant_*/*.png", "variant_*/run_*/*.png"):
     want, got = files(plain, pattern), files(merged, pattern)
     if want != got:
         problems.append(f"{pattern}: plain has {[str(p) for p in want]}, merged {[str(p) for p in got]}")
