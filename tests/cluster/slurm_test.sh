@@ -107,7 +107,8 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 
 mkdir -p "$tmp"/{munge,state,spool,log,run}
-# munged refuses a socket folder that others can write; clients need to reach it.
+# munged wants every folder above its socket searchable by all (and none
+# writable by others): clients of any user must reach the socket.
 chmod 0755 "$tmp" "$tmp/munge"
 
 # ---- munge: its own key, socket and files, in the foreground.
@@ -121,7 +122,7 @@ munged_pid=$!
 end=$((SECONDS + 10))
 while [ "$SECONDS" -lt "$end" ]; do
   [ -S "$socket" ] && break
-  alive "$munged_pid" || fail "munged exited: $(tail -n 5 "$tmp/log/munged.log")"
+  alive "$munged_pid" || fail "munged exited (its log below)"
   sleep 0.1
 done
 [ -S "$socket" ] || fail "munged made no socket in 10 s"
@@ -184,8 +185,8 @@ slurmd_pid=$!
 state=""
 end=$((SECONDS + 30))
 while [ "$SECONDS" -lt "$end" ]; do
-  alive "$slurmctld_pid" || fail "slurmctld exited: $(tail -n 5 "$tmp/log/slurmctld.stdout")"
-  alive "$slurmd_pid" || fail "slurmd exited: $(tail -n 5 "$tmp/log/slurmd.stdout")"
+  alive "$slurmctld_pid" || fail "slurmctld exited (its logs below)"
+  alive "$slurmd_pid" || fail "slurmd exited (its logs below)"
   state=$(timeout 10 sinfo -h -N -n "$node" -o '%t' 2>/dev/null || true)
   [ "$state" = idle ] && break
   sleep 0.1
@@ -209,8 +210,13 @@ job_field() {  # job field: the field of `scontrol show job` (first task for an 
 }
 end=$((SECONDS + 180))
 while [ "$SECONDS" -lt "$end" ]; do
-  active=$(timeout 10 squeue -h -j "$array_id,$merge_id" -t PENDING,CONFIGURING,RUNNING,COMPLETING,SUSPENDED -o '%i' 2>/dev/null || true)
-  [ -n "$active" ] || break
+  alive "$slurmctld_pid" || fail "slurmctld exited (its logs below)"
+  if active=$(timeout 10 squeue -h -j "$array_id,$merge_id" -o '%i' \
+                -t PENDING,CONFIGURING,RUNNING,COMPLETING,SUSPENDED 2>/dev/null); then
+    [ -n "$active" ] || break
+  else
+    active="(squeue failed)"
+  fi
   sleep 0.1
 done
 [ -z "$active" ] || fail "jobs still active after 180 s: $(timeout 10 squeue -h -j "$array_id,$merge_id" -t all)"
