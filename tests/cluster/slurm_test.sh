@@ -225,10 +225,10 @@ elapsed=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1
 timeout 10 squeue -h -t all -j "$array_id,$merge_id" -o '%i %j %T start %S end %e' | sed 's/^/slurm_test:   /'
 for t in 0 1 2; do
   st=$(job_field "${array_id}_$t" JobState) ec=$(job_field "${array_id}_$t" ExitCode)
-  [ "$st" = COMPLETED ] && [ "$ec" = 0:0 ] || fail "shard task $t: state $st, exit code $ec"
+  [[ $st == COMPLETED && $ec == 0:0 ]] || fail "shard task $t: state $st, exit code $ec"
 done
 st=$(job_field "$merge_id" JobState) ec=$(job_field "$merge_id" ExitCode)
-[ "$st" = COMPLETED ] && [ "$ec" = 0:0 ] || fail "merge job: state $st, exit code $ec"
+[[ $st == COMPLETED && $ec == 0:0 ]] || fail "merge job: state $st, exit code $ec"
 say "3 shards and the merge completed in $elapsed s"
 for k in 1 2 3; do
   [ -f "$tmp/sharded/shards/$k/shard.json" ] || fail "shard $k wrote no shard.json"
