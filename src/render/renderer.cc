@@ -14,6 +14,7 @@
 #include "lavender/render/view.h"
 #include "light_terms.h"
 #include "projection.h"
+#include "readback.h"
 
 namespace lavender::render {
 
@@ -115,8 +116,10 @@ void use_lit_program(const Programs& p, const Eigen::Matrix4f& view_proj, const 
   glBindTexture(GL_TEXTURE_2D, shadow_tex);
 }
 
-// Sky where nothing was drawn: on the far plane, depth test only. Its label
-// is the clear value, so the depth-and-labels pass skips it.
+// Sky where nothing was drawn: on the far plane, depth test only, its
+// colour and label on every such pixel (a frame with colour clears only
+// depth). Its label is the depth-and-labels pass's clear value, so that
+// pass skips it.
 void draw_sky(const Programs& p, const Eigen::Matrix3d& axes, const CameraParams& camera, const LightTerms& light) {
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
@@ -155,25 +158,13 @@ RgbdFrame read_back(ViewGpu& g, const CameraParams& camera, double near, double 
   if (colour) frame.rgb.create(h, w, CV_8UC3);
   frame.depth_m.create(h, w, CV_32F);
   frame.label.create(h, w, CV_8U);
-  const double lo = camera.depth_min_m, hi = camera.depth_max_m;
+  const DepthDecode decode{near, far, camera.depth_min_m, camera.depth_max_m};
   for (int r = 0; r < h; ++r) {
     // GL's rows run bottom-up.
     const std::size_t src = std::size_t(h - 1 - r) * w;
     std::copy_n(g.labels.data() + src, w, frame.label.ptr<std::uint8_t>(r));
-    if (colour) {
-      auto* rgb = frame.rgb.ptr<std::uint8_t>(r);
-      const std::uint8_t* p = g.rgba.data() + 4 * src;
-      for (int c = 0; c < w; ++c) {
-        rgb[3 * c] = p[4 * c];
-        rgb[3 * c + 1] = p[4 * c + 1];
-        rgb[3 * c + 2] = p[4 * c + 2];
-      }
-    }
-    auto* dep = frame.depth_m.ptr<float>(r);
-    for (int c = 0; c < w; ++c) {
-      const double z = depth_from_window(g.depth[src + c], near, far);
-      dep[c] = (z >= lo && z <= hi) ? static_cast<float>(z) : 0.0f;
-    }
+    if (colour) rgba_row_to_rgb(g.rgba.data() + 4 * src, w, frame.rgb.ptr<std::uint8_t>(r));
+    decode_depth_row(g.depth.data() + src, w, decode, frame.depth_m.ptr<float>(r));
   }
   return frame;
 }
@@ -246,11 +237,12 @@ RgbdFrame View::render(const Eigen::Isometry3d& world_from_camera, const CameraP
   const GLenum all_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   const GLenum label_buffers[] = {GL_NONE, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, colour ? all_buffers : label_buffers);
-  const GLfloat black[] = {0, 0, 0, 1};
+  // With colour, the sky's full-screen triangle writes colour and label to
+  // every pixel that nothing nearer covers, the rest are drawn over: only
+  // depth needs clearing. Without, the cleared label is the sky's.
   const GLuint sky_label[] = {static_cast<GLuint>(Label::kSky), 0, 0, 0};
   const GLfloat far_depth = 1.0f;
-  if (colour) glClearBufferfv(GL_COLOR, 0, black);
-  glClearBufferuiv(GL_COLOR, 1, sky_label);
+  if (!colour) glClearBufferuiv(GL_COLOR, 1, sky_label);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
   glDepthFunc(GL_LESS);
   GLint label_uniform = p.l_label;
