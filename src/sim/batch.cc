@@ -15,6 +15,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <opencv2/core/utility.hpp>
+
 #include "channel.h"
 #include "lavender/common/error.h"
 #include "lavender/sim/report.h"
@@ -212,6 +214,11 @@ struct Batch::Impl {
 Batch::Batch(const std::vector<BatchItem>& items, BatchOptions options, SegmenterFactory make_segmenter)
     : impl_(std::make_unique<Impl>(items, std::move(options), std::move(make_segmenter))) {
   Impl& b = *impl_;
+  // Workers are forked at any time, replacements after the parent has drawn
+  // reports: a thread pool in the parent (OpenCV's TBB) would reach them
+  // half copied. OpenCV runs its loops on the calling thread from here on,
+  // in the parent and in every worker (the runs' frames are small).
+  cv::setNumThreads(0);
   b.find_resumed();
   const std::size_t n = std::min<std::size_t>(std::max(1, b.options.jobs), b.todo.size());
   for (std::size_t k = 0; k < n; ++k) b.spawn();
