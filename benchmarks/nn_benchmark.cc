@@ -1,9 +1,12 @@
 // One 224 x 224 inference of the segmentation network (RGB in, mask out), for
-// Large and Small at 1 and 2 torch threads, with the low-level branch at
-// stride 4 (the default) and 8 (the LR-ASPP paper's). Targets on the 2-core CI machine:
-// Large <= 10 ms, Small <= 4 ms median at one thread. Run with
-// --benchmark_repetitions=N --benchmark_report_aggregates_only=true for medians.
+// Large and Small at 1 and 2 torch threads: freshly initialised with the
+// low-level branch at stride 4 (the default) and 8 (the LR-ASPP paper's),
+// and the shipped weights (assets/models), loaded as the closed loop loads
+// them. Run with --benchmark_repetitions=N --benchmark_report_aggregates_only=true
+// for medians.
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -11,15 +14,21 @@
 
 namespace {
 
+const char* arch_of(const benchmark::State& state) { return state.range(0) == 0 ? "large" : "small"; }
+
+// Times predict_mask, the closed loop's call (NnSegmenter::segment).
+void time_predict_mask(benchmark::State& state, const lavender::nn::SegmentationModel& model) {
+  cv::Mat rgb(224, 224, CV_8UC3);
+  cv::randu(rgb, 0, 255);   // speed does not depend on the content
+  model.predict_mask(rgb);  // first call folds batch norm and packs the weights; not timed
+  for (auto _ : state) benchmark::DoNotOptimize(model.predict_mask(rgb).data);
+}
+
 void BM_Inference(benchmark::State& state) {
-  const char* arch = state.range(0) == 0 ? "large" : "small";
+  const char* arch = arch_of(state);
   lavender::nn::set_threads(static_cast<int>(state.range(1)));
   const int low_stride = static_cast<int>(state.range(2));
-  const lavender::nn::SegmentationModel model(lavender::nn::ModelConfig{arch, low_stride}, 1);
-  cv::Mat rgb(224, 224, CV_8UC3);
-  cv::randu(rgb, 0, 255);  // speed does not depend on the content
-  model.predict_mask(rgb);  // first call folds batch norm; not timed
-  for (auto _ : state) benchmark::DoNotOptimize(model.predict_mask(rgb).data);
+  time_predict_mask(state, lavender::nn::SegmentationModel(lavender::nn::ModelConfig{arch, low_stride}, 1));
   state.SetLabel(std::string(arch) + ", " + std::to_string(state.range(1)) + " thread(s), low stride " +
                  std::to_string(low_stride));
 }
@@ -32,6 +41,23 @@ BENCHMARK(BM_Inference)
     ->Args({1, 2, 4})
     ->Args({0, 1, 8})
     ->Args({1, 1, 8})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+void BM_ShippedModel(benchmark::State& state) {
+  const std::string arch = arch_of(state);
+  lavender::nn::set_threads(static_cast<int>(state.range(1)));
+  time_predict_mask(state, lavender::nn::SegmentationModel::load(std::string(LAVENDER_SOURCE_DIR) +
+                                                                 "/assets/models/lavender_" + arch + ".pt"));
+  state.SetLabel("lavender_" + arch + ".pt, " + std::to_string(state.range(1)) + " thread(s)");
+}
+
+BENCHMARK(BM_ShippedModel)
+    ->ArgNames({"small", "threads"})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({0, 1})
+    ->Args({0, 2})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
