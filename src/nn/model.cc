@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <ATen/EmptyTensor.h>
+#include <c10/core/CPUAllocator.h>
+#include <opencv2/imgproc.hpp>
+
 #include "lavender/common/error.h"
 #include "archive_check.h"
 #include "lavender/io/files.h"
@@ -15,6 +19,21 @@
 namespace lavender::nn {
 namespace detail {
 namespace {
+
+// Without autograd (inference) the left operand is a fresh buffer that
+// nothing else reads: updating it in place keeps XNNPACK's padded memory for
+// the next convolution, which would otherwise copy its input.
+torch::Tensor plus(torch::Tensor a, const torch::Tensor& b) { return torch::GradMode::is_enabled() ? a + b : a.add_(b); }
+torch::Tensor times(torch::Tensor a, const torch::Tensor& b) { return torch::GradMode::is_enabled() ? a * b : a.mul_(b); }
+
+// Where torch was built without XNNPACK, convolutions stay unpacked.
+bool xnnpack_available() {
+  static const bool available = at::globalContext().isXNNPACKAvailable() &&
+                                c10::Dispatcher::singleton().findSchema({"prepacked::conv2d_clamp_run", ""}).has_value();
+  return available;
+}
+
+c10::OperatorHandle op(const char* name) { return c10::Dispatcher::singleton().findSchemaOrThrow(name, ""); }
 
 torch::Tensor activate(const torch::Tensor& x, Act act) {
   switch (act) {
@@ -69,6 +88,44 @@ torch::nn::Conv2d conv1x1(int in, int out, bool bias) {
 
 }  // namespace
 
+PackedConv::PackedConv(const torch::Tensor& weight, const torch::Tensor& bias, int stride, int padding, int dilation,
+                       int groups, bool relu) {
+  if (!xnnpack_available()) return;
+  const auto pair = [](int v) { return std::vector<int64_t>{v, v}; };
+  torch::jit::Stack stack{weight.contiguous(),
+                          bias.defined() ? c10::IValue(bias) : c10::IValue(),
+                          pair(stride),
+                          pair(padding),
+                          pair(dilation),
+                          static_cast<int64_t>(groups),
+                          relu ? c10::IValue(at::Scalar(0.0)) : c10::IValue(),
+                          c10::IValue()};
+  static const c10::OperatorHandle prepack = op("prepacked::conv2d_clamp_prepack");
+  prepack.callBoxed(stack);
+  packed_ = std::make_shared<Packed>();
+  packed_->context = std::move(stack.front());
+}
+
+torch::Tensor PackedConv::run(const torch::Tensor& x) const {
+  static const c10::OperatorHandle conv = op("prepacked::conv2d_clamp_run");
+  torch::jit::Stack stack{x, packed_->context};
+  std::lock_guard<std::mutex> lock(packed_->mutex);
+  conv.callBoxed(stack);
+  return stack.front().toTensor();
+}
+
+PackedConv pack_1x1(const torch::nn::Conv2d& conv, bool relu) {
+  return PackedConv(conv->weight.detach(), conv->options.bias() ? conv->bias.detach() : torch::Tensor(), 1, 0, 1, 1, relu);
+}
+
+namespace {
+
+torch::Tensor run_1x1(torch::nn::Conv2d plain, const PackedConv& packed, const torch::Tensor& x) {
+  return packed ? packed.run(x) : plain(x);
+}
+
+}  // namespace
+
 ConvBnImpl::ConvBnImpl(int in, int out, int kernel, int stride, int dilation, int groups, Act act)
     : act_(act), stride_(stride), padding_((kernel - 1) / 2 * dilation), dilation_(dilation), groups_(groups) {
   conv_ = register_module("conv", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, kernel)
@@ -85,6 +142,11 @@ ConvBnImpl::ConvBnImpl(int in, int out, int kernel, int stride, int dilation, in
 }
 
 torch::Tensor ConvBnImpl::forward(const torch::Tensor& x) {
+  if (packed_) {
+    torch::Tensor y = packed_.run(x);
+    if (act_ == Act::kHardswish) torch::hardswish_(y);  // a ReLU is fused as a clamp
+    return y;
+  }
   if (fused_) {
     return activate(torch::conv2d(x, fused_weight_, fused_bias_, stride_, padding_, dilation_, groups_), act_);
   }
@@ -98,11 +160,15 @@ void ConvBnImpl::fuse() {
   fused_weight_ = (conv_->weight * scale.view({-1, 1, 1, 1})).contiguous();
   fused_bias_ = (bn_->bias - bn_->running_mean * scale).contiguous();
   fused_ = true;
+  // Dilated (depthwise) ones stay with torch::conv2d, which runs them with
+  // oneDNN: XNNPACK's dilated kernels measured slower.
+  if (dilation_ == 1) packed_ = PackedConv(fused_weight_, fused_bias_, stride_, padding_, dilation_, groups_, act_ == Act::kRelu);
 }
 
 void ConvBnImpl::unfuse() {
   fused_ = false;
   fused_weight_ = fused_bias_ = torch::Tensor();
+  packed_ = PackedConv();
 }
 
 SqueezeExciteImpl::SqueezeExciteImpl(int channels, int squeezed) {
@@ -112,9 +178,16 @@ SqueezeExciteImpl::SqueezeExciteImpl(int channels, int squeezed) {
 
 torch::Tensor SqueezeExciteImpl::forward(const torch::Tensor& x) {
   torch::Tensor s = torch::adaptive_avg_pool2d(x, {1, 1});
-  s = torch::hardsigmoid(fc2_(torch::relu(fc1_(s))));
-  return x * s;
+  s = fc1_packed_ ? fc2_packed_.run(fc1_packed_.run(s)) : fc2_(torch::relu(fc1_(s)));
+  return times(x, torch::hardsigmoid(s));  // in place in inference: x is the block's own depthwise output
 }
+
+void SqueezeExciteImpl::fuse() {
+  fc1_packed_ = pack_1x1(fc1_, /*relu=*/true);
+  fc2_packed_ = pack_1x1(fc2_);
+}
+
+void SqueezeExciteImpl::unfuse() { fc1_packed_ = fc2_packed_ = PackedConv(); }
 
 InvertedResidualImpl::InvertedResidualImpl(const BlockSpec& b) : residual_(b.stride == 1 && b.in == b.out) {
   // A dilated block keeps its resolution: dilation replaces the stride.
@@ -130,7 +203,7 @@ torch::Tensor InvertedResidualImpl::forward(const torch::Tensor& x) {
   y = depthwise_(y);
   if (se_) y = se_(y);
   y = project_(y);
-  return residual_ ? y + x : y;
+  return residual_ ? plus(y, x) : y;
 }
 
 LrasppNetImpl::LrasppNetImpl(const std::string& arch, int low_stride) {
@@ -162,13 +235,50 @@ LrasppNetImpl::LrasppNetImpl(const std::string& arch, int low_stride) {
   high_classifier_ = register_module("high_classifier", conv1x1(kInter, 1, true));
 
   // ImageNet statistics, as MobileNets are usually fed; harmless from scratch.
-  mean_ = torch::tensor({0.485f, 0.456f, 0.406f}).view({1, 3, 1, 1});
-  inv_std_ = 1.0 / torch::tensor({0.229f, 0.224f, 0.225f}).view({1, 3, 1, 1});
+  const std::array<float, 3> mean = {0.485f, 0.456f, 0.406f}, std = {0.229f, 0.224f, 0.225f};
+  mean_ = torch::tensor({mean[0], mean[1], mean[2]}).view({1, 3, 1, 1});
+  inv_std_ = 1.0 / torch::tensor({std[0], std[1], std[2]}).view({1, 3, 1, 1});
+  // The same for 8-bit values as one multiply-add: (v / 255 - mean) / std.
+  for (int c = 0; c < 3; ++c) {
+    input_scale_[c] = 1.0f / (255.0f * std[c]);
+    input_offset_[c] = -mean[c] / std[c];
+  }
 }
 
+namespace {
+
+torch::Tensor bilinear(const torch::Tensor& t, at::IntArrayRef size) {
+  namespace F = torch::nn::functional;
+  return F::interpolate(t, F::InterpolateFuncOptions()
+                               .size(std::vector<int64_t>(size.begin(), size.end()))
+                               .mode(torch::kBilinear)
+                               .align_corners(false));
+}
+
+}  // namespace
+
 torch::Tensor LrasppNetImpl::forward(const torch::Tensor& input) {
-  torch::Tensor x = ((input - mean_) * inv_std_).contiguous(torch::MemoryFormat::ChannelsLast);
-  x = stem_(x);
+  const torch::Tensor x = ((input - mean_) * inv_std_).contiguous(torch::MemoryFormat::ChannelsLast);
+  return bilinear(low_logits(x), input.sizes().slice(2));
+}
+
+torch::Tensor LrasppNetImpl::normalised_input(const cv::Mat& rgb) const {
+  // XNNPACK copies any input not from torch's mobile allocator (which pads
+  // the end of every buffer for its vector loads).
+  const torch::Tensor nhwc = at::detail::empty_generic({1, rgb.rows, rgb.cols, 3}, c10::GetDefaultMobileCPUAllocator(),
+                                                       c10::DispatchKeySet(c10::DispatchKey::CPU), torch::kFloat, c10::nullopt);
+  float* out = nhwc.data_ptr<float>();
+  for (int r = 0; r < rgb.rows; ++r) {
+    const std::uint8_t* in = rgb.ptr<std::uint8_t>(r);
+    for (int i = 0; i < rgb.cols * 3; i += 3, out += 3) {
+      for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(in[i + c]) * input_scale_[c] + input_offset_[c];
+    }
+  }
+  return nhwc.permute({0, 3, 1, 2});  // NHWC memory seen as NCHW: channels-last
+}
+
+torch::Tensor LrasppNetImpl::low_logits(const torch::Tensor& input) {
+  torch::Tensor x = stem_(input);
   torch::Tensor low;
   for (std::size_t i = 0; i < blocks_.size(); ++i) {
     x = blocks_[i](x);
@@ -176,24 +286,22 @@ torch::Tensor LrasppNetImpl::forward(const torch::Tensor& input) {
   }
   const torch::Tensor high = last_(x);
 
-  torch::Tensor h = head_cbr_(high) * torch::sigmoid(head_scale_(torch::adaptive_avg_pool2d(high, {1, 1})));
-  namespace F = torch::nn::functional;
-  const auto bilinear = [](const torch::Tensor& t, at::IntArrayRef size) {
-    return F::interpolate(t, F::InterpolateFuncOptions()
-                                 .size(std::vector<int64_t>(size.begin(), size.end()))
-                                 .mode(torch::kBilinear)
-                                 .align_corners(false));
-  };
+  const torch::Tensor gate = torch::sigmoid(run_1x1(head_scale_, head_scale_packed_, torch::adaptive_avg_pool2d(high, {1, 1})));
+  const torch::Tensor h = times(head_cbr_(high), gate);
   // The 1 x 1 classifier before the upsampling, which is linear too: the
   // same sum, one channel upsampled instead of 128.
-  const torch::Tensor out = low_classifier_(low) + bilinear(high_classifier_(h), low.sizes().slice(2));
-  return bilinear(out, input.sizes().slice(2));
+  return plus(run_1x1(low_classifier_, low_classifier_packed_, low),
+              bilinear(run_1x1(high_classifier_, high_classifier_packed_, h), low.sizes().slice(2)));
 }
 
 void LrasppNetImpl::set_fused(bool fused) {
   for (const auto& m : modules(/*include_self=*/false)) {
     if (auto* c = dynamic_cast<ConvBnImpl*>(m.get())) fused ? c->fuse() : c->unfuse();
+    if (auto* s = dynamic_cast<SqueezeExciteImpl*>(m.get())) fused ? s->fuse() : s->unfuse();
   }
+  head_scale_packed_ = fused ? pack_1x1(head_scale_) : PackedConv();
+  low_classifier_packed_ = fused ? pack_1x1(low_classifier_) : PackedConv();
+  high_classifier_packed_ = fused ? pack_1x1(high_classifier_) : PackedConv();
 }
 
 }  // namespace detail
@@ -354,9 +462,13 @@ cv::Mat SegmentationModel::predict_logits(const cv::Mat& rgb) const {
   if (rgb.empty() || rgb.type() != CV_8UC3) throw std::invalid_argument("predict: want a CV_8UC3 RGB image");
   impl_->prepare_inference();
   c10::InferenceMode guard;
-  const torch::Tensor out = impl_->net->forward(to_input({&rgb})).contiguous();
-  cv::Mat logits(rgb.rows, rgb.cols, CV_32F);
-  std::memcpy(logits.data, out.data_ptr<float>(), logits.total() * sizeof(float));
+  const torch::Tensor low = impl_->net->low_logits(impl_->net->normalised_input(rgb)).contiguous();
+  // The final upsampling, bilinear with the half-pixel geometry of torch's
+  // (align_corners false), by OpenCV: 17 us at 56 -> 224 against torch's
+  // 240 for one channel.
+  cv::Mat logits;
+  cv::resize(cv::Mat(static_cast<int>(low.size(2)), static_cast<int>(low.size(3)), CV_32F, low.data_ptr<float>()), logits,
+             rgb.size(), 0, 0, cv::INTER_LINEAR);
   return logits;
 }
 

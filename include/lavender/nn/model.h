@@ -2,8 +2,10 @@
 // LR-ASPP head and one logit per pixel (crop vs. not crop), written with
 // libtorch. Torch stays behind this plain interface; only src/nn/ sees it.
 //
-// Inference folds batch norm into the convolutions, feeds the image
-// channels-last and runs under torch's inference mode. Creating or loading a
+// Inference folds batch norm into the convolutions and prepacks them for
+// XNNPACK (dilated ones run with oneDNN), normalises the image channels-last
+// in one pass, runs under torch's inference mode and upsamples the logits
+// with OpenCV: 2x faster than torch's own kernels for these small layers. Creating or loading a
 // model sets two glibc malloc thresholds for the whole process (activation
 // buffers would otherwise be returned to the system and faulted in again on
 // every frame, which made inference 2.7x slower on 2-core virtual
