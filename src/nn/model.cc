@@ -16,6 +16,17 @@
 #include "lavender/io/files.h"
 #include "net.h"
 
+// Torch's switch that runs its XNNPACK operators on the calling thread
+// (caffe2/utils/threadpool/pthreadpool-cpp.h in torch's tree: exported by
+// libtorch_cpu, not installed by Debian). Thread-local.
+namespace caffe2 {
+class _NoPThreadPoolGuard {
+ public:
+  static bool is_enabled();
+  static void set_enabled(bool enabled);
+};
+}  // namespace caffe2
+
 namespace lavender::nn {
 namespace detail {
 namespace {
@@ -458,10 +469,29 @@ SegmentationModel SegmentationModel::load(const std::filesystem::path& file) {
   return SegmentationModel(std::move(impl));
 }
 
+namespace {
+
+// XNNPACK's thread pool and torch's OpenMP threads, both spinning while they
+// wait, starve each other on two cores: Small at two threads took 170 ms
+// instead of 3. With XNNPACK on the caller's thread only OpenMP spreads work.
+class NoXnnpackPool {
+ public:
+  NoXnnpackPool() : previous_(caffe2::_NoPThreadPoolGuard::is_enabled()) { caffe2::_NoPThreadPoolGuard::set_enabled(true); }
+  ~NoXnnpackPool() { caffe2::_NoPThreadPoolGuard::set_enabled(previous_); }
+  NoXnnpackPool(const NoXnnpackPool&) = delete;
+  NoXnnpackPool& operator=(const NoXnnpackPool&) = delete;
+
+ private:
+  bool previous_;
+};
+
+}  // namespace
+
 cv::Mat SegmentationModel::predict_logits(const cv::Mat& rgb) const {
   if (rgb.empty() || rgb.type() != CV_8UC3) throw std::invalid_argument("predict: want a CV_8UC3 RGB image");
   impl_->prepare_inference();
   c10::InferenceMode guard;
+  const NoXnnpackPool no_pool;
   const torch::Tensor low = impl_->net->low_logits(impl_->net->normalised_input(rgb)).contiguous();
   // The final upsampling, bilinear with the half-pixel geometry of torch's
   // (align_corners false), by OpenCV: 17 us at 56 -> 224 against torch's

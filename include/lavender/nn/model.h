@@ -5,7 +5,9 @@
 // Inference folds batch norm into the convolutions and prepacks them for
 // XNNPACK (dilated ones run with oneDNN), normalises the image channels-last
 // in one pass, runs under torch's inference mode and upsamples the logits
-// with OpenCV: 2x faster than torch's own kernels for these small layers. Creating or loading a
+// with OpenCV: 2x faster than torch's own kernels for these small layers.
+// XNNPACK runs on the calling thread; set_threads() spreads torch's other
+// operators. Creating or loading a
 // model sets two glibc malloc thresholds for the whole process (activation
 // buffers would otherwise be returned to the system and faulted in again on
 // every frame, which made inference 2.7x slower on 2-core virtual
