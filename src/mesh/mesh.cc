@@ -29,6 +29,22 @@ Eigen::Vector3f material_colour(const aiScene& scene, const aiMesh& m, const Eig
   return {diffuse.r, diffuse.g, diffuse.b};
 }
 
+// Sets the primitive types a mesh's faces really have (an importer, or a
+// step, may claim others). False when a face has no index left: assimp's
+// FindDegenerates leaves such faces of malformed vertex data (NaNs), and
+// the later steps read past them.
+bool set_primitive_types(aiMesh& m) {
+  unsigned types = 0;
+  for (unsigned f = 0; f < m.mNumFaces; ++f) {
+    const unsigned n = m.mFaces[f].mNumIndices;
+    if (n == 0) return false;
+    types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE
+                                                                                     : aiPrimitiveType_POLYGON;
+  }
+  m.mPrimitiveTypes = types;
+  return true;
+}
+
 // Appends the triangles of `node` and its children, with the transforms from
 // the root applied (normals by the inverse transpose).
 void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
@@ -80,15 +96,29 @@ Mesh load_mesh(const std::filesystem::path& file, const LoadOptions& options) {
   // Assimp turns a Z_UP Collada file into its own y-up convention; the
   // project is z-up (REP-103), so keep the file's axes as they are.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // ValidateDataStructure runs first: the importers pass on out-of-range
-  // face indices of a malformed file, which the other steps would follow
-  // out of bounds (found by tests/fuzz/).
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                aiProcess_GenSmoothNormals | aiProcess_SortByPType | aiProcess_FindDegenerates);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw InputError(name + ": cannot be read as a mesh (" + importer.GetErrorString() + ")");
+  // The post-processing in three calls, in assimp's own order of its steps
+  // (as if requested at once): ValidateDataStructure first, as the
+  // importers pass on out-of-range face indices of a malformed file, which
+  // the other steps would follow out of bounds; FindDegenerates, which may
+  // shrink a polygon to a triangle but leaves the mesh marked as holding
+  // polygons, on which Triangulate aborts the process (both found by
+  // tests/fuzz/); then, with the primitive types recomputed from the faces,
+  // the rest.
+  const auto read = [&](const aiScene* scene) {
+    if (scene == nullptr || scene->mRootNode == nullptr) {
+      throw InputError(name + ": cannot be read as a mesh (" + importer.GetErrorString() + ")");
+    }
+    return scene;
+  };
+  read(importer.ReadFile(name, aiProcess_ValidateDataStructure));
+  const aiScene* scene = read(importer.ApplyPostProcessing(aiProcess_FindDegenerates));
+  for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
+    if (!set_primitive_types(*scene->mMeshes[k])) {
+      throw InputError(name + ": mesh " + std::to_string(k) + ": a face has no distinct vertex (malformed vertex data)");
+    }
   }
+  scene = read(importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                            aiProcess_GenSmoothNormals | aiProcess_SortByPType));
   Mesh out;
   out.source = name;
   append_node(*scene, *scene->mRootNode, aiMatrix4x4(), options, out);
