@@ -2,6 +2,7 @@
 #include <fstream>
 #include <iostream>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "lavender/common/error.h"
@@ -147,6 +148,27 @@ TEST(LoadMesh, MalformedPlyLayoutsAreInputErrors) {
   }
   std::ofstream(dir / "good.ply", std::ios::trunc) << header + faces + vertices + "3 0 1 2\n";
   EXPECT_EQ(load_mesh(dir / "good.ply").triangle_count(), 1u);
+}
+
+// A vertex line cut short by a NUL byte leaves faces that assimp's
+// FindDegenerates empties; its Triangulate used to abort the process on
+// them (found by tests/fuzz/, corpus/mesh/found_degenerate_face.ply).
+TEST(LoadMesh, FacesLeftWithNoDistinctVertexAreInputErrors) {
+  const fs::path dir = temp_dir("ply_degenerate");
+  const std::string text = std::string("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                       "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                                       "end_header\n0 0") +
+                           '\0' + " 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n4 1 2 3 0\n";
+  std::ofstream(dir / "nul.ply", std::ios::binary | std::ios::trunc) << text;
+  try {
+    load_mesh(dir / "nul.ply");  // loading is fine too, if assimp reads it whole; aborting is not
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "nul.ply").string()), std::string::npos) << e.what();
+  }
+  // The fuzzer's own input, byte for byte.
+  const fs::path found = fs::path(LAVENDER_SOURCE_DIR) / "tests/fuzz/corpus/mesh/found_degenerate_face.ply";
+  EXPECT_THAT([&] { load_mesh(found); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("a face has no distinct vertex")));
 }
 
 // Indices assimp's OBJ importer rejects only after leaking (found by tests/fuzz/).
