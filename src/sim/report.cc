@@ -216,15 +216,16 @@ RunFileTexts run_file_texts(const RunResult& r, int every_n_ticks) {
   return out;
 }
 
-void write_run_files(const std::filesystem::path& run_dir, const RunFileTexts& texts) {
+void write_samples_and_events(const std::filesystem::path& run_dir, const RunFileTexts& texts) {
   io::write_file_atomic(run_dir / "trajectory.csv", texts.trajectory_csv);
   io::write_file_atomic(run_dir / "trajectory.tum", texts.trajectory_tum);
   io::write_file_atomic(run_dir / "events.jsonl", texts.events_jsonl);
-  io::write_file_atomic(run_dir / "result.json", texts.result_json);
 }
 
 void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, int every_n_ticks) {
-  write_run_files(run_dir, run_file_texts(r, every_n_ticks));
+  const RunFileTexts texts = run_file_texts(r, every_n_ticks);
+  write_samples_and_events(run_dir, texts);
+  io::write_file_atomic(run_dir / "result.json", texts.result_json);
 }
 
 std::vector<Sample> read_trajectory_csv(const std::filesystem::path& file) {

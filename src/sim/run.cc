@@ -6,25 +6,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "lavender/common/stopwatch.h"
 #include "lavender/sim/metrics.h"
 
 namespace lavender::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// Accumulates wall time into a field for the scope's duration.
-class Stopwatch {
- public:
-  explicit Stopwatch(double& into) : into_(into), t0_(Clock::now()) {}
-  ~Stopwatch() { into_ += seconds_since(t0_); }
-
- private:
-  double& into_;
-  Clock::time_point t0_;
-};
 
 cv::Mat resized_nearest(const cv::Mat& img, int w, int h) {
   if (img.empty() || (img.cols == w && img.rows == h)) return img;

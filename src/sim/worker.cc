@@ -3,6 +3,7 @@
 #include <chrono>
 #include <utility>
 
+#include "lavender/common/stopwatch.h"
 #include "lavender/config/visit.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
@@ -15,19 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Adds the time from its construction to its end of scope to `into`.
-class Timed {
- public:
-  explicit Timed(double& into) : into_(into), t0_(Clock::now()) {}
-  ~Timed() { into_ += std::chrono::duration<double>(Clock::now() - t0_).count(); }
-  Timed(const Timed&) = delete;
-  Timed& operator=(const Timed&) = delete;
-
- private:
-  double& into_;
-  Clock::time_point t0_;
-};
 
 // What the field depends on: the world file, its overrides and the seed it
 // is generated from; and what its render Scene depends on besides.
@@ -62,7 +50,7 @@ void Worker::prepare(const std::vector<const RunPlan*>& runs) {
 
 render::Context& Worker::context(SetupTiming& setup) {
   if (!context_) {
-    Timed t(setup.context_s);
+    Stopwatch t(setup.context_s);
     context_ = std::make_unique<render::Context>();
   }
   return *context_;
@@ -72,7 +60,7 @@ perception::Segmenter& Worker::segmenter(const perception::PerceptionParams& par
   const std::string key = config::to_json(params).dump();
   auto it = segmenters_.find(key);
   if (it == segmenters_.end()) {
-    Timed t(setup.segmenter_s);
+    Stopwatch t(setup.segmenter_s);
     it = segmenters_.emplace(key, make_segmenter_(params)).first;
   }
   return *it->second;
@@ -81,7 +69,7 @@ perception::Segmenter& Worker::segmenter(const perception::PerceptionParams& par
 const physics::RobotModel& Worker::robot(const fs::path& urdf, SetupTiming& setup) {
   auto it = robots_.find(urdf);
   if (it == robots_.end()) {
-    Timed t(setup.robot_s);
+    Stopwatch t(setup.robot_s);
     it = robots_.emplace(urdf, physics::load_urdf(urdf)).first;
   }
   return it->second;
@@ -95,7 +83,7 @@ std::shared_ptr<const mesh::ModelMeshes> Worker::meshes(const field::Field& fiel
   }
   auto& cached = meshes_[key];
   if (!cached) {
-    Timed t(setup.meshes_s);
+    Stopwatch t(setup.meshes_s);
     cached = std::make_shared<const mesh::ModelMeshes>(render::load_model_meshes(field));
   }
   return cached;
@@ -111,20 +99,20 @@ Worker::CachedField& Worker::field(const RunPlan& plan, SetupTiming& setup) {
   }
   auto world = std::make_shared<World>();
   {
-    Timed t(setup.field_s);
+    Stopwatch t(setup.field_s);
     world->field = make_field(plan.params.world, plan.seed);
   }
   world->robot = robot(plan.params.robot.urdf, setup);
   world->meshes = meshes(world->field, setup);
   {
-    Timed t(setup.physics_s);
+    Stopwatch t(setup.physics_s);
     world->physics_scene = physics::StaticScene::build(world->field);
   }
   render::Context& gl = context(setup);
   auto entry = std::make_unique<CachedField>();
   entry->key = key;
   {
-    Timed t(setup.upload_s);
+    Stopwatch t(setup.upload_s);
     entry->scene = std::make_unique<const render::Scene>(gl, world->field, *world->meshes, plan.params.render);
   }
   entry->world = std::move(world);
@@ -141,7 +129,7 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
   perception::Segmenter& seg = segmenter(plan.params.perception, setup);
   std::unique_ptr<render::View> view;
   {
-    Timed t(setup.view_s);
+    Stopwatch t(setup.view_s);
     view = std::make_unique<render::View>(*cached.scene);
   }
   Finished done{simulate(*cached.world, plan, *view, seg, progress), {}};
@@ -151,13 +139,10 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
   r.timing.setup_s = setup.total();
 
   const auto t1 = Clock::now();
-  fs::create_directories(run_dir);
   done.files = run_file_texts(r, plan.params.loop.trajectory_every_ticks);
-  io::write_file_atomic(run_dir / "trajectory.csv", done.files.trajectory_csv);
-  io::write_file_atomic(run_dir / "trajectory.tum", done.files.trajectory_tum);
-  io::write_file_atomic(run_dir / "events.jsonl", done.files.events_jsonl);
+  write_samples_and_events(run_dir, done.files);
   io::write_bgr(run_dir / "trajectory.png", plot_run(cached.world->field, r));
-  r.timing.output_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  r.timing.output_s = seconds_since(t1);
   // result.json last, now with the output time: its presence marks the run finished.
   done.files.result_json = result_json(r).dump(2) + "\n";
   io::write_file_atomic(run_dir / "result.json", done.files.result_json);

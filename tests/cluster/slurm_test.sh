@@ -281,31 +281,29 @@ def files(root, pattern):
     return sorted(p.relative_to(root) for p in root.glob(pattern))
 
 checked = {"byte-identical": 0, "json": 0}
-for pattern in ("table.csv", "table.md", "sweep.csv", "variant_*/table.csv", "variant_*/table.md",
-                "variant_*/run_*/trajectory.csv", "variant_*/run_*/trajectory.tum",
-                "variant_*/run_*/events.jsonl",
-                # the plots too: the merge draws them from the same numbers
-                "*.png", "variant_*/*.png", "variant_*/run_*/*.png"):
-    want, got = files(plain, pattern), files(merged, pattern)
-    if want != got:
-        problems.append(f"{pattern}: plain has {[str(p) for p in want]}, merged {[str(p) for p in got]}")
-    for rel in want:
-        if (merged / rel).exists():
-            checked["byte-identical"] += 1
-            if (plain / rel).read_bytes() != (merged / rel).read_bytes():
-                problems.append(f"{rel} differs")
 
-for pattern in ("summary.json", "variant_*/summary.json", "variant_*/run_*/result.json"):
-    want, got = files(plain, pattern), files(merged, pattern)
-    if want != got:
-        problems.append(f"{pattern}: plain has {[str(p) for p in want]}, merged {[str(p) for p in got]}")
-    for rel in want:
-        if (merged / rel).exists():
-            checked["json"] += 1
-            d = first_difference(strip(json.loads((plain / rel).read_text())),
-                                 strip(json.loads((merged / rel).read_text())))
-            if d:
-                problems.append(f"{rel}: {d}")
+# Both sides hold the same files for each pattern, and `differ` finds no
+# difference between each pair (it returns what differs, or None).
+def compare(patterns, kind, differ):
+    for pattern in patterns:
+        want, got = files(plain, pattern), files(merged, pattern)
+        if want != got:
+            problems.append(f"{pattern}: plain has {[str(p) for p in want]}, merged {[str(p) for p in got]}")
+        for rel in want:
+            if (merged / rel).exists():
+                checked[kind] += 1
+                d = differ(plain / rel, merged / rel)
+                if d:
+                    problems.append(f"{rel}: {d}")
+
+compare(("table.csv", "table.md", "sweep.csv", "variant_*/table.csv", "variant_*/table.md",
+         "variant_*/run_*/trajectory.csv", "variant_*/run_*/trajectory.tum",
+         "variant_*/run_*/events.jsonl",
+         # the plots too: the merge draws them from the same numbers
+         "*.png", "variant_*/*.png", "variant_*/run_*/*.png"),
+        "byte-identical", lambda a, b: None if a.read_bytes() == b.read_bytes() else "differs")
+compare(("summary.json", "variant_*/summary.json", "variant_*/run_*/result.json"), "json",
+        lambda a, b: first_difference(strip(json.loads(a.read_text())), strip(json.loads(b.read_text()))))
 
 runs = len(files(plain, "variant_*/run_*/trajectory.csv"))
 if runs != 6:

@@ -53,12 +53,13 @@ std::string success_rate_text(int successes, int runs);
 void write_run_files(const std::filesystem::path& run_dir, const RunResult& r, int every_n_ticks);
 
 // The same files' contents, for a caller that also sends them elsewhere (a
-// worker to its parent, batch.h), and writing them.
+// worker to its parent, batch.h), and writing all but result.json (which a
+// caller writes last, once it is final).
 struct RunFileTexts {
   std::string trajectory_csv, trajectory_tum, events_jsonl, result_json;
 };
 RunFileTexts run_file_texts(const RunResult& r, int every_n_ticks);
-void write_run_files(const std::filesystem::path& run_dir, const RunFileTexts& texts);
+void write_samples_and_events(const std::filesystem::path& run_dir, const RunFileTexts& texts);
 
 // Reads trajectory.csv back (the rows it holds, at 6 decimals): for plots of
 // runs that finished in another process. InputError naming the file when a
