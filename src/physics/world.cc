@@ -393,6 +393,23 @@ void PhysicsWorld::update_state() {
   state_.pose = {state_.world_from_base.translation().x(), state_.world_from_base.translation().y(),
                  std::atan2(r(1, 0), r(0, 0))};
   state_.finite = state_.world_from_base.matrix().allFinite() && v_origin.allFinite() && omega.allFinite();
+  state_.wheels_measured = measured_wheel_speeds();
+}
+
+// The encoders' view: each driven joint's speed (wheel relative to chassis
+// about the hinge axis), as a surface speed, averaged over each side.
+WheelSpeeds PhysicsWorld::measured_wheel_speeds() const {
+  double sum[2] = {0, 0};
+  int count[2] = {0, 0};
+  for (const auto& d : bullet_->drives) {
+    const btRigidBody& a = d.hinge->getRigidBodyA();
+    const btRigidBody& b = d.hinge->getRigidBodyB();
+    const btVector3 axis = a.getWorldTransform().getBasis() * d.hinge->getAFrame().getBasis().getColumn(2);
+    const double joint_speed = double((a.getAngularVelocity() - b.getAngularVelocity()).dot(axis));
+    sum[d.left] += joint_speed / d.to_joint_speed;
+    ++count[d.left];
+  }
+  return {count[1] ? sum[1] / count[1] : 0.0, count[0] ? sum[0] / count[0] : 0.0};
 }
 
 void PhysicsWorld::update_brushes(bool count) {

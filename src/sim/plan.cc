@@ -44,11 +44,27 @@ std::vector<KeyValues> sweep_variants(const SweepParams& sweep) {
     }
     return out;
   }
+  // Random: `samples` draws of the keys with a range; keys that list values
+  // are crossed with every draw (e.g. each controller mode on the same rows).
   Rng rng = Rng(sweep.seed).stream("sweep");
   for (int i = 0; i < sweep.samples; ++i) {
-    KeyValues v;
-    for (const auto& k : sweep.keys) v.emplace_back(k.key, format_number(rng.uniform(k.min, k.max), k.integer));
-    out.push_back(std::move(v));
+    std::vector<KeyValues> draw{{}};
+    for (const auto& k : sweep.keys) {
+      if (k.values.empty()) {
+        const std::string value = format_number(rng.uniform(k.min, k.max), k.integer);
+        for (auto& partial : draw) partial.emplace_back(k.key, value);
+        continue;
+      }
+      std::vector<KeyValues> crossed;
+      for (const auto& partial : draw) {
+        for (const auto& value : k.values) {
+          crossed.push_back(partial);
+          crossed.back().emplace_back(k.key, value);
+        }
+      }
+      draw = std::move(crossed);
+    }
+    out.insert(out.end(), draw.begin(), draw.end());
   }
   return out;
 }

@@ -70,6 +70,15 @@ const char* stage_name(Stage stage) {
   return "?";
 }
 
+control::CameraGeometry controller_camera(const ScenarioParams& params) {
+  // The controller reads frames resized to the perception size.
+  const render::Intrinsics k = render::intrinsics(params.camera);
+  const double sx = static_cast<double>(params.perception.width) / k.width;
+  const double sy = static_cast<double>(params.perception.height) / k.height;
+  return {.fx = k.fx * sx, .fy = k.fy * sy, .cx = k.cx * sx, .cy = k.cy * sy,
+          .base_from_camera = render::base_from_camera(params.camera.mount)};
+}
+
 RunState start_run(const World& world, const RunPlan& plan) {
   const auto wall0 = Clock::now();
   const ScenarioParams& p = plan.params;
@@ -89,10 +98,11 @@ RunState start_run(const World& world, const RunPlan& plan) {
       .physics = std::make_unique<physics::PhysicsWorld>(
           world.physics_scene ? world.physics_scene : physics::StaticScene::build(world.field), world.robot,
           p.physics, p.robot),
-      .controller = control::RowController(p.controller),
+      .controller = control::RowFollower(p.controller, controller_camera(p)),
       .camera_rng = rng.stream("camera"),
       .monitors = Monitors(p.monitors, row_length, ticks_of(p.monitors.time_limit_s, p.physics)),
       .commands = LatencyQueue(ticks_of(p.loop.latency_s, p.physics)),
+      .odometry = WheelOdometry(world.robot.track_m * p.robot.wheel_separation_multiplier),
       .result = named_result(plan),
       .wall_start = wall0,
   };
@@ -131,7 +141,8 @@ void decide(RunState& run) {
   {
     Stopwatch w(run.result.timing.control_s);
     run.decision = run.controller.step(
-        run.mask, resized_nearest(run.frame.depth_m, run.params.perception.width, run.params.perception.height));
+        run.mask, resized_nearest(run.frame.depth_m, run.params.perception.width, run.params.perception.height),
+        run.odometry.state().pose);
   }
   ++run.result.timing.frames;
   run.commands.push(run.tick, physics::DriveCommand{run.decision.command.v, run.decision.command.omega});
@@ -147,6 +158,7 @@ void actuate(RunState& run) {
     Stopwatch w(run.result.timing.physics_s);
     run.physics->step();
   }
+  run.odometry.update(run.physics->robot_state().wheels_measured, run.physics->dt_s());
   ++run.result.timing.ticks;
   ++run.tick;
 }
@@ -192,7 +204,7 @@ void monitor(RunState& run) {
                                     .collided = !ev.collisions.empty(),
                                     .decided = run.camera_tick,
                                     .end_of_row = run.decision.end_of_row,
-                                    .row_seen = run.decision.cluster.has_value()});
+                                    .row_seen = run.decision.row_seen()});
   if (!run.verdict) return;
   run.next = Stage::kEnded;
   if (run.verdict->check == Check::kCollision) {

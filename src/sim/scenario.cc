@@ -23,7 +23,7 @@ void SweepParams::validate(const config::Checker& c) const {
       c.fail(at + ".key", "must not be a sweep or runs key", k.key);
     }
     if (mode == "grid" && k.values.empty()) c.fail(at + ".values", "must list at least one value in grid mode", k.values);
-    if (mode == "random" && k.min > k.max) c.fail(at + ".max", "must be >= min in random mode", k.max);
+    if (mode == "random" && k.values.empty() && k.min > k.max) c.fail(at + ".max", "must be >= min in random mode", k.max);
   }
 }
 

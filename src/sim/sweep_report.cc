@@ -73,43 +73,65 @@ std::string sweep_csv(const std::vector<VariantResult>& variants) {
 }
 
 std::vector<std::pair<std::string, cv::Mat>> sweep_plots(const std::vector<VariantResult>& variants) {
-  std::vector<std::pair<std::string, cv::Mat>> out;
-  for (const auto& key : swept_keys(variants)) {
-    // Pool the runs of every variant at each value of this key.
-    std::map<double, std::vector<RunResult>> by_value;
-    bool numeric = true;
-    for (const auto& v : variants) {
-      const auto x = as_number(value_of(v, key).value_or(""));
-      if (!x) {
-        numeric = false;
-        break;
-      }
-      auto& pool = by_value[*x];
-      pool.insert(pool.end(), v.runs.begin(), v.runs.end());
+  const std::vector<std::string> keys = swept_keys(variants);
+  auto numeric = [&](const std::string& key) {
+    return std::all_of(variants.begin(), variants.end(),
+                       [&](const VariantResult& v) { return as_number(value_of(v, key).value_or("")).has_value(); });
+  };
+  // Keys whose values are not numbers (controller.mode, a world file) group
+  // the variants: each group is a series of its own, side by side.
+  std::vector<std::string> group_keys;
+  for (const auto& key : keys) {
+    if (!numeric(key)) group_keys.push_back(key);
+  }
+  auto group_of = [&](const VariantResult& v) {
+    std::string label;
+    for (const auto& key : group_keys) {
+      if (!label.empty()) label += ", ";
+      label += value_of(v, key).value_or("-");
     }
-    if (!numeric || by_value.empty()) continue;
+    return label;
+  };
+  std::vector<std::string> groups;
+  for (const auto& v : variants) {
+    const std::string g = group_of(v);
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  }
+  const cv::Scalar palette[] = {io::colour::kBlue, io::colour::kOrange, io::colour::kGreen, io::colour::kPurple,
+                                io::colour::kRed, io::colour::kGold};
+  const io::LegendPlace legend = groups.size() > 1 ? io::LegendPlace::kTopRight : io::LegendPlace::kNone;
 
-    std::vector<double> x, mean, std_m, rate;
-    for (const auto& [value, runs] : by_value) {
-      const BatchStats st = batch_stats(runs);
-      x.push_back(value);
-      mean.push_back(st.rmse_mean_m);  // NaN (no point) where no run has an RMSE
-      std_m.push_back(st.rmse_std_m);
-      rate.push_back(100 * st.success_rate);
-    }
+  std::vector<std::pair<std::string, cv::Mat>> out;
+  for (const auto& key : keys) {
+    if (!numeric(key)) continue;
     io::Plot top(900, 380), bottom(900, 300);
     top.title("sweep over " + key + " (" + std::to_string(variants.size()) + " variants)")
         .ylabel("RMSE [m], mean +/- std")
         .xlabel(key)
-        .legend(io::LegendPlace::kNone)
-        .line(x, mean, {io::colour::kGold, 1, false})
-        .error_bars(x, mean, std_m, io::colour::kBlue);
-    bottom.ylabel("success rate [%]")
-        .xlabel(key)
-        .y_range(-5, 105)
-        .legend(io::LegendPlace::kNone)
-        .line(x, rate, {io::colour::kGreen, 1, false})
-        .scatter(x, rate, io::colour::kGreen, 4);
+        .legend(legend);
+    bottom.ylabel("success rate [%]").xlabel(key).y_range(-5, 105).legend(legend);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      // Pool the runs of the group's variants at each value of this key.
+      std::map<double, std::vector<RunResult>> by_value;
+      for (const auto& v : variants) {
+        if (group_of(v) != groups[g]) continue;
+        auto& pool = by_value[*as_number(*value_of(v, key))];
+        pool.insert(pool.end(), v.runs.begin(), v.runs.end());
+      }
+      std::vector<double> x, mean, std_m, rate;
+      for (const auto& [value, runs] : by_value) {
+        const BatchStats st = batch_stats(runs);
+        x.push_back(value);
+        mean.push_back(st.rmse_mean_m);  // NaN (no point) where no run has an RMSE
+        std_m.push_back(st.rmse_std_m);
+        rate.push_back(100 * st.success_rate);
+      }
+      const cv::Scalar colour = groups.size() > 1 ? palette[g % std::size(palette)] : io::colour::kBlue;
+      top.line(x, mean, {groups.size() > 1 ? colour : io::colour::kGold, 1, false})
+          .error_bars(x, mean, std_m, colour, groups[g]);
+      bottom.line(x, rate, {groups.size() > 1 ? colour : io::colour::kGreen, 1, false})
+          .scatter(x, rate, groups.size() > 1 ? colour : io::colour::kGreen, 4, groups[g]);
+    }
     out.emplace_back(file_name(key), io::stack_vertical({top.render(), bottom.render()}));
   }
   return out;

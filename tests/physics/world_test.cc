@@ -60,6 +60,24 @@ TEST(PhysicsWorld, DrivesStraightTenMetres) {
   EXPECT_NEAR(w.robot_state().velocity_in_base.x(), 1.0, 0.02);
 }
 
+TEST(PhysicsWorld, WheelsMeasureTheirSurfaceSpeed) {
+  const field::Field f = flat_field();
+  PhysicsWorld w(f, husky(), {}, {});
+  settle(w);
+  EXPECT_NEAR(w.robot_state().wheels_measured.left_mps, 0.0, 1e-3);
+  w.set_command({0.5, 0.0});
+  for (int i = 0; i < 240; ++i) w.step();
+  EXPECT_NEAR(w.robot_state().wheels_measured.left_mps, 0.5, 0.01);
+  EXPECT_NEAR(w.robot_state().wheels_measured.right_mps, 0.5, 0.01);
+  // Turning left: the right wheels faster, by the commanded difference
+  // (the wheels follow their motors; the skid shows in the body, not here).
+  w.set_command({0.5, 1.0});
+  for (int i = 0; i < 240; ++i) w.step();
+  const WheelSpeeds wheels = w.robot_state().wheels_measured;
+  EXPECT_NEAR(wheels.right_mps - wheels.left_mps, 1.0 * husky().track_m, 0.02);
+  EXPECT_NEAR(0.5 * (wheels.left_mps + wheels.right_mps), 0.5, 0.02);
+}
+
 TEST(PhysicsWorld, StopsWithinTheDecelerationDistance) {
   const field::Field f = flat_field();
   PhysicsWorld w(f, husky(), {}, {});

@@ -12,3 +12,4 @@ lavender_test(latency_queue_test SOURCES latency_queue_test.cc DEPS lavender_sim
 lavender_test(stages_test SOURCES stages_test.cc DEPS lavender_sim)
 lavender_test(worker_test SOURCES worker_test.cc DEPS lavender_sim lavender_testing)
 lavender_test(shard_test SOURCES shard_test.cc DEPS lavender_sim_results lavender_testing GTest::gmock)
+lavender_test(odometry_test SOURCES odometry_test.cc DEPS lavender_sim)

@@ -100,12 +100,29 @@ TEST_F(PlanTest, RandomSweepIsSeeded) {
   }
 }
 
+TEST_F(PlanTest, RandomSweepCrossesListedValuesWithEveryDraw) {
+  const Plan p = plan(
+      "runs: {count: 1}\nsweep:\n  mode: random\n  samples: 3\n  seed: 4\n  keys:\n"
+      "    - {key: world.rows.pitch_m, min: 1.35, max: 1.6}\n"
+      "    - {key: controller.mode, values: [paper, robust]}\n");
+  ASSERT_EQ(p.variants.size(), 6u);
+  for (std::size_t i = 0; i < 6; i += 2) {
+    // The same rows under each mode, modes in the listed order.
+    EXPECT_EQ(p.variants[i].runs[0].params.world.set, p.variants[i + 1].runs[0].params.world.set);
+    EXPECT_EQ(p.variants[i].runs[0].params.controller.mode, "paper");
+    EXPECT_EQ(p.variants[i + 1].runs[0].params.controller.mode, "robust");
+  }
+  EXPECT_NE(p.variants[0].runs[0].params.world.set, p.variants[2].runs[0].params.world.set);
+}
+
 TEST_F(PlanTest, ErrorsNameTheFileAndKey) {
   EXPECT_THAT(error("sweep: {keys: [{key: controller.window}]}\n"),
               HasSubstr("s.yaml: sweep.keys[0].values: must list at least one value in grid mode"));
   EXPECT_THAT(error("sweep: {keys: [{key: controller.windw, values: [1]}]}\n"),
               HasSubstr("s.yaml: sweep (variant_000): controller.windw: unknown key"));
   EXPECT_THAT(error("loop: {camera_rate_hz: 7}\n"), HasSubstr("loop.camera_rate_hz: must divide physics.rate_hz"));
+  EXPECT_THAT(error("controller: {mode: fast}\n"), HasSubstr("s.yaml: controller.mode: must be one of"));
+  EXPECT_THAT(error("controller: {robust: {lookahead_m: 0}}\n"), HasSubstr("s.yaml: controller.robust.lookahead_m: must be > 0"));
   EXPECT_THAT(error("start: {lateral_m: {kind: uniform, min: 1, max: 0}}\n"), HasSubstr("start.lateral_m.max: must be >= min"));
   EXPECT_THAT(error("", {"world.rows.pitch_m=-1"}), HasSubstr("rows.pitch_m"));
   EXPECT_THAT(error("corridors: [3]\n"), HasSubstr("drives corridor 3 but"));

@@ -70,6 +70,25 @@ TEST(SweepPlots, OnePicturePerNumericKey) {
   }
 }
 
+TEST(SweepPlots, NonNumericKeysDrawOneSeriesPerValueSideBySide) {
+  // The same grid under two controller modes: still one picture per numeric
+  // key, now with a series (and a legend entry) per mode.
+  std::vector<VariantResult> one_mode = grid(), two_modes;
+  for (const char* mode : {"paper", "robust"}) {
+    for (auto v : grid()) {
+      v.values.push_back({"controller.mode", mode});
+      two_modes.push_back(v);
+    }
+  }
+  const auto single = sweep_plots(one_mode);
+  const auto side_by_side = sweep_plots(two_modes);
+  ASSERT_EQ(side_by_side.size(), 2u);
+  EXPECT_EQ(side_by_side[0].first, "sweep_controller.depth_threshold_m.png");
+  ASSERT_EQ(side_by_side[0].second.size(), single[0].second.size());
+  // Differently drawn: the two series and their legend.
+  EXPECT_GT(cv::norm(side_by_side[0].second, single[0].second, cv::NORM_L1), 0);
+}
+
 TEST(SweepPlots, KeyNamesBecomeSafeFileNames) {
   std::vector<VariantResult> v = {{{{"world/rows pitch", "0.8"}}, {fake_run(0, 0.1, 8)}}};
   const auto plots = sweep_plots(v);

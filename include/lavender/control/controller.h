@@ -13,6 +13,17 @@
 
 namespace lavender::control {
 
+// The robust follower's view of the corridor on one frame (robust.h), in the
+// robot's base frame.
+struct RowEstimate {
+  double lateral_m = 0;      // the centre line's y at the base: > 0, the centre is left of the robot
+  double heading_rad = 0;    // the centre line's direction: > 0, the row turns left
+  double half_width_m = 0;   // tracked, centre to each row's inner edge
+  bool left_seen = false;    // fitted on this frame
+  bool right_seen = false;
+  double unseen_m = 0;       // travelled since a side was last fitted
+};
+
 // What the controller decided on one frame, and why.
 struct Decision {
   std::optional<Run> cluster;  // the chosen run, nullopt when no gap was found
@@ -21,6 +32,10 @@ struct Decision {
   Velocity command;            // (0, 0) on no gap and on end of row
   std::vector<int> histogram;  // step 4's output, for pictures and logs
   cv::Mat depth_cut;           // step 3's output (0/1, CV_8U), for pictures
+  std::optional<RowEstimate> row;  // robust mode: the corridor, once seen (cluster stays empty)
+
+  // The decision found where the row goes (a gap, or a corridor estimate).
+  bool row_seen() const { return cluster.has_value() || row.has_value(); }
 };
 
 class RowController {

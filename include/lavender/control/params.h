@@ -1,12 +1,93 @@
-// The histogram controller's parameters (docs/controller.md#parameters).
-// Keys are the config keys under `controller.`.
+// The row followers' parameters (docs/controller.md#parameters). Keys are
+// the config keys under `controller.`: the paper's, `mode`, and the robust
+// follower's under `controller.robust.`.
 #pragma once
+
+#include <string>
 
 #include "lavender/config/visit.h"
 
 namespace lavender::control {
 
+// The robust follower's own keys (robust.h; docs/controller.md#robust). The
+// defaults were measured on varied 8-10 m rows (docs/controller.md).
+struct RobustParams {
+  // Crop farther ahead of the base than this is ignored: past 2.5 m a
+  // canopy edge is a few pixels wide and a curve bends the line fit.
+  double range_m = 2.5;
+  // The pure-pursuit target lies on the centre line this far ahead of the
+  // base, near the rows' part that the camera sees (from about 1.1 m), where
+  // the fitted offset is surest; nearer targets lean on the fitted direction,
+  // which is noisier (on 30 varied rows with the network: RMSE 0.042 m at
+  // 1.5 m with the gain 1.5, 0.032 m at 1.2 m with the gain 4).
+  double lookahead_m = 1.2;
+  // Distance-ahead bins in which each side's innermost crop is its edge.
+  double bin_m = 0.1;
+  // A bin's edge is its edge_support-th innermost crop point (of the pixels
+  // sampled, every second of every second row): stray pixels nearer the
+  // centre, mask noise or a weed taken for crop, do not move it (on 30 varied
+  // rows with the network: RMSE 0.043 m with 1, 0.036 m with 3, 0.032 m with 15).
+  int edge_support = 15;
+  // A side is fitted only from at least this many bins spanning at least
+  // min_span_m: the last bins of a row's end give no direction worth following.
+  int min_bins = 3;
+  double min_span_m = 0.5;
+  // Crop lower than this above the ground is not a canopy (mask noise on soil).
+  double min_height_m = 0.05;
+  // Until both sides have been seen once the half-width is unknown: edges
+  // are looked for out to max_half_width_m (a robot started off centre sees
+  // one row nearer than the other), and one side alone is taken to lie
+  // initial_half_width_m from the centre (the default field's 1.45 m pitch
+  // less a mature canopy, halved).
+  double max_half_width_m = 0.9;
+  double initial_half_width_m = 0.45;
+  // A side's edge is looked for up to this far beyond the tracked half-width:
+  // far enough for a robot 0.2 m off centre, short of the next row.
+  double side_margin_m = 0.3;
+  // Edge samples farther than this from a side's first fit are dropped
+  // before the second (leaves and flowers sticking out, weeds).
+  double trim_m = 0.06;
+  // Both sides seen, but their half-width differs from the tracked one by
+  // more than this: the side that moved most is a hole or a stray, and dropped.
+  double width_jump_m = 0.1;
+  // Weight of a new half-width measurement in the tracked one.
+  double width_smoothing = 0.2;
+  // The row ends once no side has been fitted over this much travel: longer
+  // than the view's blind stretch (the last plants leave the view about
+  // 1.1 m before the base reaches them) and than a two-plant hole on both sides.
+  double end_confirm_m = 1.0;
+  // Multiplies the pure-pursuit yaw rate: the skid-steer achieves about half
+  // a commanded turn, and a start 0.1 m off the centre should be corrected
+  // within about 2 m of row, not 5 (the start's share of the RMSE).
+  double turn_gain = 4.0;
+  // Largest change of the yaw-rate command from one frame to the next.
+  double omega_step_radps = 0.4;
+
+  template <class V>
+  void visit(V& v) {
+    v("range_m", range_m, config::positive());
+    v("lookahead_m", lookahead_m, config::positive());
+    v("bin_m", bin_m, config::positive());
+    v("edge_support", edge_support, config::int_at_least(1));
+    v("min_bins", min_bins, config::int_at_least(2));
+    v("min_span_m", min_span_m, config::positive());
+    v("max_half_width_m", max_half_width_m, config::positive());
+    v("min_height_m", min_height_m, config::non_negative());
+    v("initial_half_width_m", initial_half_width_m, config::positive());
+    v("side_margin_m", side_margin_m, config::positive());
+    v("trim_m", trim_m, config::positive());
+    v("width_jump_m", width_jump_m, config::positive());
+    v("width_smoothing", width_smoothing, config::in_range(0, 1));
+    v("end_confirm_m", end_confirm_m, config::non_negative());
+    v("turn_gain", turn_gain, config::positive());
+    v("omega_step_radps", omega_step_radps, config::positive());
+  }
+};
+
 struct ControllerParams {
+  // paper: the paper's histogram controller, exactly (docs/controller.md#steps);
+  // robust: the row follower of robust.h, with the keys under `robust`.
+  std::string mode = "paper";
   // A column whose background share is strictly above this is cleared (paper: 97 %).
   double column_background_ratio = 0.97;
   // Most recent filtered masks OR-ed, the current one included. 3, as in the
@@ -33,6 +114,7 @@ struct ControllerParams {
   // skid-steer that achieves half its yaw command follows without weaving.
   // Commands above the Husky's 2 rad/s are limited by the drive.
   double omega_max = 3.0;
+  RobustParams robust;
 
   template <class V>
   void visit(V& v) {
@@ -43,6 +125,8 @@ struct ControllerParams {
     v("end_of_row_ratio", end_of_row_ratio, config::in_range(0, 1));
     v("v_max", v_max, config::non_negative());
     v("omega_max", omega_max, config::non_negative());
+    v("mode", mode, config::one_of({"paper", "robust"}));
+    v("robust", robust);
   }
 };
 

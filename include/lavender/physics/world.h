@@ -52,6 +52,8 @@ struct RobotState {
   Eigen::Vector3d angular_velocity_in_base = Eigen::Vector3d::Zero();  // rad/s, base axes
   double yaw_rate_radps = 0;                      // about world z
   DriveCommand command_applied;                   // after the speed and acceleration limits
+  WheelSpeeds wheels_measured;                    // mean surface speed of each side's wheels, from their joints
+                                                  // (what the encoders read: slip included)
   bool finite = true;                             // false once the simulation has diverged (NaN/inf)
 };
 
@@ -102,6 +104,7 @@ class PhysicsWorld {
  private:
   struct Bullet;  // Bullet objects, kept out of this header
   void update_state();
+  WheelSpeeds measured_wheel_speeds() const;
   // `count` false: a new start, whatever overlaps now is no brush.
   void update_brushes(bool count);
 

@@ -38,12 +38,13 @@
 #include <opencv2/core.hpp>
 
 #include "lavender/common/rng.h"
-#include "lavender/control/controller.h"
+#include "lavender/control/row_follower.h"
 #include "lavender/perception/segmenter.h"
 #include "lavender/physics/world.h"
 #include "lavender/render/view.h"
 #include "lavender/sim/latency_queue.h"
 #include "lavender/sim/monitors.h"
+#include "lavender/sim/odometry.h"
 #include "lavender/sim/result.h"
 #include "lavender/sim/scenario.h"
 #include "lavender/sim/world.h"
@@ -80,10 +81,11 @@ struct RunState {
 
   // The run's own objects.
   std::unique_ptr<physics::PhysicsWorld> physics;  // on the world's static scene
-  control::RowController controller;
+  control::RowFollower controller;       // by controller.mode
   Rng camera_rng;                        // a draw a frame: the frame's sensor-noise seed
   Monitors monitors;
   LatencyQueue commands;                 // decided, not yet in force
+  WheelOdometry odometry;                // from the measured wheel speeds, updated by actuate
 
   // Where the run is.
   std::int64_t tick = 0;                 // physics steps run since the start: actuate adds one
@@ -100,6 +102,9 @@ struct RunState {
   double t_s() const { return static_cast<double>(tick) * physics->dt_s(); }  // simulated time
   bool ended() const { return verdict.has_value(); }
 };
+
+// The camera's calibration at the perception size, for the robust follower.
+control::CameraGeometry controller_camera(const ScenarioParams& params);
 
 // Builds the run's physics on the world's static scene, puts the robot at its
 // start pose (plan.params.start, drawn from the run seed) and lets it settle

@@ -132,7 +132,8 @@ struct RunsParams {
 // One swept key: a list of values (grid), or a range to sample (random).
 struct SweepKey {
   std::string key;               // any scenario key, e.g. controller.depth_threshold_m
-  std::vector<std::string> values;  // grid: the values, as they would be written after --set key=
+  std::vector<std::string> values;  // grid: the values, as they would be written after --set key=;
+                                    // random: listed values are crossed with every draw
   double min = 0, max = 0;       // random: uniform in [min, max]
   bool integer = false;          // random: round to an integer
   template <class V>

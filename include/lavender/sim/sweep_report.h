@@ -29,8 +29,9 @@ std::string sweep_csv(const std::vector<VariantResult>& variants);
 // "sweep_<key>.png" (characters outside [A-Za-z0-9._-] become '_'): RMSE
 // mean +/- std above, success rate below, against the key's value. Variants
 // that share a value of the key (a grid over several keys) are pooled: the
-// runs of all of them make that point. Keys with non-numeric values get no
-// picture.
+// runs of all of them make that point. Keys with non-numeric values (e.g.
+// controller.mode) get no picture of their own: they group the variants, and
+// every picture draws one series per group, side by side, with a legend.
 std::vector<std::pair<std::string, cv::Mat>> sweep_plots(const std::vector<VariantResult>& variants);
 
 }  // namespace lavender::sim

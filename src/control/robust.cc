@@ -1,0 +1,236 @@
+#include "lavender/control/robust.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace lavender::control {
+namespace {
+
+// Every second pixel of every second row: 12,544 of a 224 x 224 frame, far
+// more than the ~50 edge bins need, at a quarter of the cost.
+constexpr int kPixelStride = 2;
+
+// Lines are held by their offset this far ahead of the base, in the middle
+// of the stretch the camera sees, where a fit's offset is surest.
+constexpr double kReferenceM = 1.5;
+
+enum Side { kLeft = 0, kRight = 1 };
+
+// A crop point of one side: where it is, and how far in from the centre line.
+struct EdgeSample {
+  double x = 0;
+  double y = 0;
+  double inset = std::numeric_limits<double>::infinity();  // |y - centre line|
+};
+
+// The innermost few crop points of one side in one distance bin, innermost
+// first; the bin's edge is the last of them, so that a stray pixel or two
+// nearer the centre (mask noise, a weed taken for crop) does not move it.
+class BinEdge {
+ public:
+  void offer(const EdgeSample& e, int support) {
+    if (static_cast<int>(inner_.size()) == support && e.inset >= inner_.back().inset) return;
+    auto at = std::upper_bound(inner_.begin(), inner_.end(), e.inset,
+                               [](double inset, const EdgeSample& x) { return inset < x.inset; });
+    inner_.insert(at, e);
+    if (static_cast<int>(inner_.size()) > support) inner_.pop_back();
+  }
+  std::optional<EdgeSample> edge(int support) const {
+    if (static_cast<int>(inner_.size()) < support) return std::nullopt;
+    return inner_.back();
+  }
+
+ private:
+  std::vector<EdgeSample> inner_;
+};
+
+struct Fit {
+  double y_at_reference = 0;
+  double slope = 0;
+};
+
+// Least squares y = c + slope * (x - x0) over the samples whose `keep` is set.
+std::optional<Fit> fit_line(const std::vector<EdgeSample>& samples, const std::vector<bool>& keep, double x0,
+                            const RobustParams& p) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (!keep[k]) continue;
+    const double x = samples[k].x - x0, y = samples[k].y;
+    x_min = std::min(x_min, x);
+    x_max = std::max(x_max, x);
+    n += 1;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  if (n < p.min_bins || x_max - x_min < p.min_span_m) return std::nullopt;
+  const double det = n * sxx - sx * sx;
+  const double slope = (n * sxy - sx * sy) / det;
+  return Fit{(sy - slope * sx) / n, slope};
+}
+
+// A side's line: a first fit, then again without the samples farther than
+// trim_m from it.
+std::optional<Fit> fit_side(const std::vector<EdgeSample>& samples, const RobustParams& p) {
+  std::vector<bool> keep(samples.size(), true);
+  const auto first = fit_line(samples, keep, kReferenceM, p);
+  if (!first) return std::nullopt;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const double predicted = first->y_at_reference + first->slope * (samples[k].x - kReferenceM);
+    keep[k] = std::abs(samples[k].y - predicted) <= p.trim_m;
+  }
+  return fit_line(samples, keep, kReferenceM, p);
+}
+
+double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
+
+}  // namespace
+
+RobustRowController::RobustRowController(const ControllerParams& params, const CameraGeometry& camera)
+    : params_(params), camera_(camera), half_width_m_(params.robust.initial_half_width_m) {
+  if (!(camera.fx > 0) || !(camera.fy > 0)) {
+    throw std::invalid_argument("RobustRowController: the camera's focal lengths must be > 0");
+  }
+}
+
+// The centre line is fixed in the field: re-express it in the base frame
+// after the motion the odometry measured since the last frame.
+void RobustRowController::move_by(const geometry::Pose2& odometry) {
+  if (!odometry_) {
+    odometry_ = odometry;
+    return;
+  }
+  const geometry::Pose2& from = *odometry_;
+  const double c0 = std::cos(from.yaw), s0 = std::sin(from.yaw);
+  const double dx_world = odometry.x - from.x, dy_world = odometry.y - from.y;
+  // The motion in the previous base frame.
+  const double dx = c0 * dx_world + s0 * dy_world;
+  const double dy = -s0 * dx_world + c0 * dy_world;
+  const double dyaw = geometry::wrap_angle(odometry.yaw - from.yaw);
+  odometry_ = odometry;
+  unseen_m_ += std::hypot(dx, dy);
+
+  // Two points of the line, moved into the new base frame, give the new line.
+  const double L = kReferenceM;
+  const double c = std::cos(dyaw), s = std::sin(dyaw);
+  auto to_new = [&](double x, double y) {
+    const double px = x - dx, py = y - dy;
+    return std::array<double, 2>{c * px + s * py, -s * px + c * py};
+  };
+  const auto a = to_new(L, line_.y_at_reference_m);
+  const auto b = to_new(L + 1.0, line_.y_at_reference_m + line_.slope);
+  if (std::abs(b[0] - a[0]) < 1e-9) return;  // a quarter turn between frames: keep the line
+  line_.slope = (b[1] - a[1]) / (b[0] - a[0]);
+  line_.y_at_reference_m = a[1] + line_.slope * (L - a[0]);
+}
+
+Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
+                                   const std::optional<geometry::Pose2>& odometry) {
+  if (mask.type() != CV_8UC1 || depth_m.type() != CV_32FC1 || mask.size() != depth_m.size()) {
+    throw std::invalid_argument("RobustRowController::step: needs a CV_8U mask and a CV_32F depth of one size");
+  }
+  const RobustParams& p = params_.robust;
+  if (odometry) move_by(*odometry);
+
+  // 1. Each side's innermost crop per distance bin, relative to the centre
+  // line carried over from the last frame.
+  const int bins = std::max(1, static_cast<int>(std::ceil(p.range_m / p.bin_m)));
+  std::array<std::vector<BinEdge>, 2> edge{std::vector<BinEdge>(bins), std::vector<BinEdge>(bins)};
+  const Eigen::Matrix3d R = camera_.base_from_camera.linear();
+  const Eigen::Vector3d t = camera_.base_from_camera.translation();
+  const double reach = width_known_ ? half_width_m_ + p.side_margin_m : p.max_half_width_m;
+  const auto range = static_cast<float>(p.range_m + t.x());
+  for (int i = 0; i < mask.rows; i += kPixelStride) {
+    const auto* m = mask.ptr<std::uint8_t>(i);
+    const auto* d = depth_m.ptr<float>(i);
+    const double zc_per_depth = -(i + 0.5 - camera_.cy) / camera_.fy;
+    for (int j = 0; j < mask.cols; j += kPixelStride) {
+      if (m[j] == 0 || !(d[j] > 0.0f) || d[j] > range) continue;
+      const double xc = d[j];
+      const Eigen::Vector3d in_base = R * Eigen::Vector3d(xc, -(j + 0.5 - camera_.cx) / camera_.fx * xc,
+                                                          zc_per_depth * xc) + t;
+      if (in_base.z() < p.min_height_m || in_base.x() < 0 || in_base.x() >= p.range_m) continue;
+      const double centre = line_.y_at_reference_m + line_.slope * (in_base.x() - kReferenceM);
+      const double offset = in_base.y() - centre;
+      const double inset = std::abs(offset);
+      if (inset > reach) continue;
+      edge[offset > 0 ? kLeft : kRight][static_cast<int>(in_base.x() / p.bin_m)].offer(
+          {in_base.x(), in_base.y(), inset}, p.edge_support);
+    }
+  }
+
+  // 2. A line through each side's edge.
+  std::array<std::optional<Fit>, 2> side;
+  for (int s : {kLeft, kRight}) {
+    std::vector<EdgeSample> found;
+    for (const BinEdge& bin : edge[s]) {
+      if (const auto e = bin.edge(p.edge_support)) found.push_back(*e);
+    }
+    side[s] = fit_side(found, p);
+  }
+
+  // 3. Both sides: the centre between them, unless their width jumped (a
+  // hole on one side, the next row seen through it, a weed): then the side
+  // that moved most from where the last line put it is dropped.
+  if (side[kLeft] && side[kRight]) {
+    const double width = 0.5 * (side[kLeft]->y_at_reference - side[kRight]->y_at_reference);
+    if (!width_known_) {
+      half_width_m_ = width;
+      width_known_ = true;
+    } else if (std::abs(width - half_width_m_) > p.width_jump_m) {
+      const double left_moved = std::abs(side[kLeft]->y_at_reference - (line_.y_at_reference_m + half_width_m_));
+      const double right_moved = std::abs(side[kRight]->y_at_reference - (line_.y_at_reference_m - half_width_m_));
+      side[left_moved > right_moved ? kLeft : kRight].reset();
+    } else {
+      half_width_m_ += p.width_smoothing * (width - half_width_m_);
+    }
+  }
+  if (side[kLeft] && side[kRight]) {
+    line_ = {0.5 * (side[kLeft]->y_at_reference + side[kRight]->y_at_reference),
+             0.5 * (side[kLeft]->slope + side[kRight]->slope)};
+  } else if (side[kLeft]) {
+    line_ = {side[kLeft]->y_at_reference - half_width_m_, side[kLeft]->slope};
+  } else if (side[kRight]) {
+    line_ = {side[kRight]->y_at_reference + half_width_m_, side[kRight]->slope};
+  }
+  const bool seen = side[kLeft] || side[kRight];
+  if (seen) {
+    seen_once_ = true;
+    unseen_m_ = 0;
+  }
+
+  Decision out;
+  if (!seen_once_) return out;  // no row yet: stop, and the monitors judge
+  out.row = RowEstimate{.lateral_m = line_.y_at_reference_m - line_.slope * kReferenceM,
+                        .heading_rad = std::atan(line_.slope),
+                        .half_width_m = half_width_m_,
+                        .left_seen = side[kLeft].has_value(),
+                        .right_seen = side[kRight].has_value(),
+                        .unseen_m = unseen_m_};
+
+  // 4. End of row only when the rows have stayed out of sight over
+  // end_confirm_m of travel; until then, on along the remembered line.
+  out.end_of_row = !seen && unseen_m_ >= p.end_confirm_m;
+  if (out.end_of_row) {
+    omega_ = 0;
+    return out;
+  }
+
+  // 5. Pure pursuit to the centre line's point lookahead_m ahead: the arc
+  // through it tangent to the robot's heading has curvature 2 y / (L^2 + y^2).
+  const double L = p.lookahead_m, y = line_.y_at_reference_m + line_.slope * (L - kReferenceM);
+  const double curvature = 2.0 * y / (L * L + y * y);
+  const double v = params_.v_max;
+  const double target = clamp_abs(p.turn_gain * v * curvature, params_.omega_max);
+  omega_ += clamp_abs(target - omega_, p.omega_step_radps);
+  out.command = {v, omega_};
+  return out;
+}
+
+}  // namespace lavender::control
