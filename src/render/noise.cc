@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <stdexcept>
+#include <string>
+
 #include "lavender/common/rng.h"
+#include "vertex.h"
 
 namespace lavender::render {
 
@@ -36,6 +40,26 @@ void add_rgb_noise(cv::Mat& rgb, const CameraParams& camera, std::uint64_t frame
       const double v = std::round(row[i] + rng.normal(0.0, camera.rgb_noise));
       row[i] = static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0));
     }
+  }
+}
+
+void apply_channel_gains(cv::Mat& rgb, const std::array<double, 3>& gains) {
+  CV_Assert(rgb.type() == CV_8UC3);
+  for (double g : gains) {
+    if (!std::isfinite(g) || g <= 0) throw std::invalid_argument("apply_channel_gains: gain must be finite and > 0, got " + std::to_string(g));
+  }
+  const auto encode = [](double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; };
+  // One table per channel: 256 decodes, not one per pixel.
+  std::array<std::array<std::uint8_t, 256>, 3> lut{};
+  for (int ch = 0; ch < 3; ++ch) {
+    for (int v = 0; v < 256; ++v) {
+      const double linear = std::min(1.0, decode_srgb(static_cast<float>(v / 255.0)) * gains[ch]);
+      lut[ch][v] = static_cast<std::uint8_t>(std::clamp(std::lround(encode(linear) * 255.0), 0L, 255L));
+    }
+  }
+  for (int r = 0; r < rgb.rows; ++r) {
+    auto* row = rgb.ptr<std::uint8_t>(r);
+    for (int i = 0; i < rgb.cols * 3; ++i) row[i] = lut[i % 3][row[i]];
   }
 }
 

@@ -103,5 +103,26 @@ TEST(Noise, HolesTakeTheirShare) {
   EXPECT_NEAR(1.0 - cv::countNonZero(d) / 10000.0, 0.1, 0.015);
 }
 
+TEST(ChannelGains, UnitGainsKeepEveryLevelAndGainsActInLinearLight) {
+  cv::Mat levels(1, 256, CV_8UC3);
+  for (int v = 0; v < 256; ++v) levels.at<cv::Vec3b>(0, v) = cv::Vec3b(v, v, v);
+  cv::Mat same = levels.clone();
+  apply_channel_gains(same, {1.0, 1.0, 1.0});
+  EXPECT_EQ(cv::countNonZero(same.reshape(1) != levels.reshape(1)), 0);
+
+  cv::Mat warm = levels.clone();
+  apply_channel_gains(warm, {2.0, 1.0, 0.5});
+  // sRGB 128 is 0.216 linear: doubled (0.432) it encodes to 176, halved (0.108) to 92.
+  EXPECT_NEAR(warm.at<cv::Vec3b>(0, 128)[0], 176, 1);
+  EXPECT_EQ(warm.at<cv::Vec3b>(0, 128)[1], 128);  // channels independent
+  EXPECT_NEAR(warm.at<cv::Vec3b>(0, 128)[2], 92, 1);
+  EXPECT_EQ(warm.at<cv::Vec3b>(0, 0)[0], 0);     // black stays black
+  EXPECT_EQ(warm.at<cv::Vec3b>(0, 255)[0], 255);  // clipped, never wrapped
+  for (int v = 1; v < 256; ++v) EXPECT_GE(warm.at<cv::Vec3b>(0, v)[0], warm.at<cv::Vec3b>(0, v - 1)[0]) << v;
+
+  EXPECT_THROW(apply_channel_gains(warm, {1.0, 0.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(apply_channel_gains(warm, {1.0, 1.0, NAN}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace lavender::render

@@ -4,6 +4,7 @@
 // Threading: reentrant; each call makes its own generators.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include <opencv2/core.hpp>
@@ -18,5 +19,11 @@ void add_depth_noise(cv::Mat& depth_m, const CameraParams& camera, std::uint64_t
 
 // Per-channel Gaussian noise of camera.rgb_noise levels; no-op when 0.
 void add_rgb_noise(cv::Mat& rgb, const CameraParams& camera, std::uint64_t frame_seed);
+
+// A camera's white balance (or exposure) error on an encoded CV_8UC3 frame:
+// each channel decoded from sRGB to linear, multiplied by its gain, clipped
+// and encoded again, as a gain before the sensor's encoding would be.
+// Throws std::invalid_argument for a gain that is not finite and positive.
+void apply_channel_gains(cv::Mat& rgb, const std::array<double, 3>& gains);
 
 }  // namespace lavender::render
