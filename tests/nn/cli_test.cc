@@ -46,12 +46,37 @@ TEST(DatasetCli, IsAFunctionOfItsSeedInTheSharedLayout) {
   int with_crop = 0;
   for (const auto& f : data.frames) {
     EXPECT_FALSE(f.depth.empty());
-    for (const char* key : {"lighting", "growth_stage", "weeds", "world"}) EXPECT_EQ(f.conditions.count(key), 1u) << key;
+    for (const char* key : {"lighting", "growth_stage", "weeds", "weeds_where", "grass", "exposure", "white_balance",
+                            "camera_tilt", "world"}) {
+      EXPECT_EQ(f.conditions.count(key), 1u) << key;
+    }
     const LoadedFrame loaded = load_frame(f);
     EXPECT_EQ(loaded.rgb.size(), cv::Size(224, 224));
     with_crop += cv::countNonZero(loaded.mask) > 0;
   }
   EXPECT_GT(with_crop, 0);
+}
+
+// Passing clouds: within one field the sun stays put and the cloud cover
+// changes from frame to frame, as in a sequence.
+TEST(DatasetCli, PassingCloudsChangeTheCoverWithinAField) {
+  ScratchDir dir("nn_dataset_clouds");
+  const auto r = run_lavender("dataset --worlds " + kSmoke + " --frames 6 --frames-per-field 6 --seed 3 --lighting passing_clouds --out " +
+                              (dir / "data").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream index(dir / "data" / kIndexFile);
+  std::vector<double> cover, elevation;
+  for (std::string line; std::getline(index, line);) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["conditions"]["lighting"], "passing_clouds");
+    cover.push_back(j["cloud_cover"]);
+    elevation.push_back(j["sun_elevation_deg"]);
+  }
+  ASSERT_EQ(cover.size(), 6u);
+  for (std::size_t k = 1; k < cover.size(); ++k) {
+    EXPECT_NE(cover[k], cover[k - 1]) << k;
+    EXPECT_EQ(elevation[k], elevation[0]) << k;
+  }
 }
 
 TEST(DatasetCli, TrainAndEvaluateOnIt) {
