@@ -50,8 +50,9 @@ class ProgressPrinter {
 int cmd_train(const Argv& argv) {
   const auto args =
       ArgParser("train",
-                "Trains the MobileNetV3 + LR-ASPP segmentation network from scratch on a dataset\n"
-                "folder (NNNNNN_rgb.png + NNNNNN_mask.png, see include/lavender/nn/dataset.h).\n"
+                "Trains the MobileNetV3 + LR-ASPP segmentation network on a dataset folder\n"
+                "(NNNNNN_rgb.png + NNNNNN_mask.png, see include/lavender/nn/dataset.h), from scratch\n"
+                "or, with --init, from the weights of a model of the same architecture (fine-tuning).\n"
                 "Writes MODEL (the best epoch by validation IoU), MODEL.ckpt (the last epoch, for\n"
                 "--resume) and MODEL.json, the model card (the dataset's command and seed from its\n"
                 "dataset.json, parameters as used and the per-epoch history).")
@@ -65,6 +66,7 @@ int cmd_train(const Argv& argv) {
           .option("--threads", "N", "torch threads (default 1; 2 is faster only on an idle machine)")
           .option("--config", "FILE", "YAML file of training parameters (keys as in MODEL.json's params)")
           .repeated("--set", "KEY=VALUE", "override one parameter, e.g. augment.hue=0.05")
+          .option("--init", "MODEL", "start from these weights (same --arch and model.low_stride), not from --seed's")
           .flag("--resume", "continue from MODEL.ckpt if it exists")
           .parse(argv);
   if (!args) return kExitOk;
@@ -85,6 +87,10 @@ int cmd_train(const Argv& argv) {
 
   nn::TrainOptions options;
   options.resume = args->flag("--resume");
+  if (const auto init = args->value("--init")) {
+    if (init->empty()) throw InputError("--init: must name a model file, got an empty string");
+    options.init = *init;
+  }
   ProgressPrinter printer;
   const nn::TrainResult r = nn::train(*data, *out, params, options, std::ref(printer));
   std::cout << "trained " << params.model.arch << " on " << r.train_frames << " frames (" << r.val_frames

@@ -61,12 +61,27 @@ double validate(const SegmentationModel& model, const std::vector<LoadedFrame>& 
   return std::isnan(iou) ? 1.0 : iou;
 }
 
-// The parameters that must match to resume (epochs may grow, threads change).
-nlohmann::json resumable(const TrainParams& p) {
+// The parameters that must match to resume (epochs may grow, threads
+// change), and the --init weights if any, so that the card still names them.
+nlohmann::json resumable(const TrainParams& p, const TrainOptions& o) {
   nlohmann::json j = config::to_json(p);
   j.erase("epochs");
   j.erase("threads");
+  if (!o.init.empty()) j["init"] = o.init.string();
   return j;
+}
+
+// Fine-tuning starts from another model's weights: only the very network
+// being trained can give them.
+SegmentationModel initial_model(const fs::path& init, const ModelConfig& want) {
+  SegmentationModel m = SegmentationModel::load(init);
+  const ModelConfig& got = m.config();
+  if (got.arch != want.arch || got.low_stride != want.low_stride) {
+    throw InputError(init.string() + ": --init: is a '" + got.arch + "' model with low_stride " +
+                     std::to_string(got.low_stride) + ", not the '" + want.arch + "' with low_stride " +
+                     std::to_string(want.low_stride) + " being trained; start from a model of the same architecture");
+  }
+  return m;
 }
 
 nlohmann::json history_json(const std::vector<EpochRecord>& history) {
@@ -81,10 +96,10 @@ struct Checkpoint {
 };
 
 void save_checkpoint(const fs::path& file, const SegmentationModel& model, torch::optim::Adam& optimizer,
-                     const TrainParams& params, const Checkpoint& c) {
+                     const TrainParams& params, const TrainOptions& options, const Checkpoint& c) {
   torch::serialize::OutputArchive archive, model_archive, optimizer_archive;
   archive.write("format", c10::IValue(std::string(kCheckpointFormat)));
-  archive.write("params", c10::IValue(resumable(params).dump()));
+  archive.write("params", c10::IValue(resumable(params, options).dump()));
   archive.write("epoch", c10::IValue(static_cast<int64_t>(c.epoch)));
   archive.write("best_epoch", c10::IValue(static_cast<int64_t>(c.result.best_epoch)));
   archive.write("best_val_iou", c10::IValue(c.result.best_val_iou));
@@ -97,7 +112,7 @@ void save_checkpoint(const fs::path& file, const SegmentationModel& model, torch
 }
 
 Checkpoint load_checkpoint(const fs::path& file, SegmentationModel& model, torch::optim::Adam& optimizer,
-                           const TrainParams& params) {
+                           const TrainParams& params, const TrainOptions& options) {
   const std::string name = file.string();
   torch::serialize::InputArchive archive, model_archive, optimizer_archive;
   load_archive(archive, file, "checkpoint");
@@ -110,8 +125,8 @@ Checkpoint load_checkpoint(const fs::path& file, SegmentationModel& model, torch
       !archive.try_read("optimizer", optimizer_archive)) {
     throw InputError(name + ": not a lavender training checkpoint");
   }
-  if (saved_params.toStringRef() != resumable(params).dump()) {
-    throw InputError(name + ": was written with other training parameters (" + saved_params.toStringRef() +
+  if (saved_params.toStringRef() != resumable(params, options).dump()) {
+    throw InputError(name + ": was written with other training parameters or --init (" + saved_params.toStringRef() +
                      "); resume with the same ones, or start afresh without --resume");
   }
   try {
@@ -136,10 +151,13 @@ Checkpoint load_checkpoint(const fs::path& file, SegmentationModel& model, torch
 
 // The model card. The data is named by how it was made (the command and seed
 // of lavender dataset, from its dataset.json), never by where it lay: a path
-// of the training machine tells nobody else anything.
-void write_log(const fs::path& out_model, const Dataset& data, const TrainParams& params, const TrainResult& r) {
+// of the training machine tells nobody else anything. The --init weights are
+// named as given (a repository path such as assets/models/lavender_small.pt).
+void write_log(const fs::path& out_model, const Dataset& data, const TrainParams& params, const TrainOptions& options,
+               const TrainResult& r) {
   const auto or_null = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   nlohmann::json j = {{"dataset", {{"command", or_null(data.command)}, {"seed", or_null(data.seed)}}},
+                      {"init", options.init.empty() ? nlohmann::json() : nlohmann::json(options.init.string())},
                       {"params", config::to_json(params)},
                       {"train_frames", r.train_frames},
                       {"val_frames", r.val_frames},
@@ -168,12 +186,13 @@ TrainResult train(const fs::path& data_dir, const fs::path& out_model, const Tra
   const Split split = split_frames(n, params.val_fraction, params.seed);
 
   set_threads(params.threads);
-  SegmentationModel model(params.model, params.seed);
+  SegmentationModel model =
+      options.init.empty() ? SegmentationModel(params.model, params.seed) : initial_model(options.init, params.model);
   torch::optim::Adam optimizer(model.impl().net->parameters(), torch::optim::AdamOptions(params.lr));
 
   Checkpoint state;
   const fs::path ckpt = checkpoint_path(out_model);
-  if (std::error_code ec; options.resume && fs::exists(ckpt, ec)) state = load_checkpoint(ckpt, model, optimizer, params);
+  if (std::error_code ec; options.resume && fs::exists(ckpt, ec)) state = load_checkpoint(ckpt, model, optimizer, params, options);
   // Only now, with the data read: bad input leaves nothing behind.
   if (out_model.has_parent_path()) io::create_output_folder(out_model.parent_path(), out_model.parent_path().string());
 
@@ -234,8 +253,8 @@ TrainResult train(const fs::path& data_dir, const fs::path& out_model, const Tra
       model.save(out_model);
     }
     state.epoch = epoch;
-    save_checkpoint(ckpt, model, optimizer, params, state);
-    write_log(out_model, data, params, result);
+    save_checkpoint(ckpt, model, optimizer, params, options, state);
+    write_log(out_model, data, params, options, result);
     p.epoch_done = true, p.val_iou = iou;
     p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (progress) progress(p);

@@ -1,6 +1,6 @@
 lavender_test(nn_test
   SOURCES model_test.cc train_test.cc dataset_test.cc augment_test.cc eval_test.cc
-  DEPS lavender_nn lavender_io)
+  DEPS lavender_nn lavender_io nlohmann_json::nlohmann_json)
 # The only tests that include torch (slow to compile): batch-norm folding and
 # the inference path against the plain forward.
 find_package(Torch REQUIRED)

@@ -98,6 +98,18 @@ TEST(DatasetCli, TrainAndEvaluateOnIt) {
   EXPECT_NE(eval.out.find("overall"), std::string::npos) << eval.out;
   EXPECT_NE(eval.out.find("world=smoke"), std::string::npos) << eval.out;
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "report.txt"));
+
+  // Fine-tuning: from these weights, recorded in the card; a model of
+  // another architecture is refused with exit 2, naming the file.
+  const auto tuned = run_lavender("train --data " + (dir / "data").string() + " --out " + (dir / "tuned.pt").string() +
+                                  " --init " + model + " --arch small --epochs 1 --batch 3 --set input_size=64");
+  ASSERT_EQ(tuned.status, 0) << tuned.err;
+  EXPECT_EQ(nlohmann::json::parse(bytes(dir / "tuned.pt.json"))["init"], model);
+  const auto other = run_lavender("train --data " + (dir / "data").string() + " --out " + (dir / "large.pt").string() +
+                                  " --init " + model + " --arch large --epochs 1 --batch 3 --set input_size=64");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("small.pt: --init: is a 'small' model"), std::string::npos) << other.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "large.pt"));
 }
 
 TEST(DatasetCli, BadInputExitsTwoNamingTheProblem) {

@@ -1,8 +1,10 @@
 #include "lavender/nn/train.h"
 
+#include <fstream>
 #include <numeric>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "lavender/common/error.h"
 #include "toy_data.h"
@@ -77,6 +79,44 @@ TEST(Train, ResumeContinuesExactlyAsAnUninterruptedRun) {
     FAIL() << "resumed with another learning rate";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("b.pt.ckpt"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Train, InitStartsFromTheGivenWeightsAndRefusesAnotherArchitecture) {
+  const auto dir = fresh_dir("train_init");
+  testing::write_toy_dataset(dir / "data", 16, 96, 3);
+  const TrainResult fresh = train(dir / "data", dir / "a.pt", tiny_params(6));
+  TrainOptions init;
+  init.init = dir / "a.pt";
+  const TrainResult tuned = train(dir / "data", dir / "b.pt", tiny_params(1), init);
+  // The same first batch (same seed): from trained weights its loss is well
+  // below that of the fresh weights.
+  EXPECT_LT(tuned.step_losses.front(), 0.8 * fresh.step_losses.front())
+      << "fresh " << fresh.step_losses.front() << " tuned " << tuned.step_losses.front();
+  const auto card = nlohmann::json::parse(std::ifstream(dir / "b.pt.json"));
+  EXPECT_EQ(card["init"], (dir / "a.pt").string());
+  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(dir / "a.pt.json"))["init"].is_null());
+
+  // Resuming must name the same init (the card would lose it otherwise).
+  TrainOptions resume_without = {};
+  resume_without.resume = true;
+  EXPECT_THROW(train(dir / "data", dir / "b.pt", tiny_params(2), resume_without), InputError);
+
+  // Another architecture or low-level stride: refused, naming the file and both.
+  for (const auto& [arch, stride] : {std::pair{"large", 4}, {"small", 8}}) {
+    TrainParams other = tiny_params(1);
+    other.model.arch = arch;
+    other.model.low_stride = stride;
+    try {
+      train(dir / "data", dir / "c.pt", other, init);
+      FAIL() << "started a " << arch << " model from a small one";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("a.pt"), std::string::npos) << what;
+      EXPECT_NE(what.find("'small' model with low_stride 4"), std::string::npos) << what;
+      EXPECT_NE(what.find("same architecture"), std::string::npos) << what;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "c.pt")) << arch;
   }
 }
 

@@ -1,9 +1,9 @@
 // Training the segmentation network from a dataset folder (dataset.h), from
-// scratch: Adam, binary cross-entropy on the logits (plus optional Dice), the
+// scratch or from another model's weights (fine-tuning): Adam, binary cross-entropy on the logits (plus optional Dice), the
 // paper's augmentations, a held-out validation split scored by IoU after
 // every epoch, and a checkpoint after every epoch that --resume continues
 // from. A run is a function of (data, params): the split, the shuffles, the
-// augmentations and the initial weights all draw from `seed`.
+// augmentations and the initial weights (unless given) all draw from `seed`.
 #pragma once
 
 #include <cstdint>
@@ -79,14 +79,18 @@ struct TrainResult {
 struct TrainOptions {
   // Continue from `<out_model>.ckpt` if it exists (its params must match).
   bool resume = false;
+  // Start from these weights instead of `seed`'s (fine-tuning). The model
+  // must have params.model's arch and low_stride; named in the model card.
+  std::filesystem::path init;
 };
 
 // Trains and writes `out_model` (the weights of the epoch with the best
 // validation IoU), `<out_model>.ckpt` (the last epoch, with the optimizer's
 // state, for resuming) and `<out_model>.json`, the model card: the dataset's
 // command and seed (from its dataset.json; null for a folder without one),
-// params as used and the history. Throws InputError for a bad dataset, an
-// output that cannot be written, or a checkpoint that does not match.
+// the init weights (or null), params as used and the history. Throws
+// InputError for a bad dataset, an output that cannot be written, a
+// checkpoint that does not match, or init weights of another architecture.
 TrainResult train(const std::filesystem::path& data_dir, const std::filesystem::path& out_model,
                   const TrainParams& params, const TrainOptions& options = {},
                   const ProgressFn& progress = {});
