@@ -1,9 +1,12 @@
-// One step of the histogram controller at 224 x 224 with a window of 3:
+// One step of each row follower at 224 x 224. The paper's, with a window of 3:
 // column filter, accumulation, depth cut, histogram, runs, choice, velocity.
 #include <benchmark/benchmark.h>
 
 #include "lavender/common/rng.h"
+#include <cmath>
+
 #include "lavender/control/controller.h"
+#include "lavender/control/robust.h"
 
 namespace {
 
@@ -33,5 +36,53 @@ void BM_ControllerStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ControllerStep)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+namespace {
+
+// One step of the robust follower on a frame worked out by ray casting: two
+// walls of crop 0.5 m high at y = +-0.5 m in front of the D435-like camera
+// (224 x 224, 69.4 x 42.5 degrees, 0.55 m up, 15 degrees down), ground
+// elsewhere; about a third of the pixels are crop with a reading.
+void BM_RobustStep(benchmark::State& state) {
+  using namespace lavender;
+  const int w = 224, h = 224;
+  control::CameraGeometry camera{.fx = (w / 2.0) / std::tan(69.4 / 2 * M_PI / 180),
+                                 .fy = (h / 2.0) / std::tan(42.5 / 2 * M_PI / 180),
+                                 .cx = w / 2.0,
+                                 .cy = h / 2.0};
+  const double pitch = 15 * M_PI / 180;
+  camera.base_from_camera.translation() = Eigen::Vector3d(0.4, 0, 0.55);
+  camera.base_from_camera.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1), depth = cv::Mat::zeros(h, w, CV_32FC1);
+  const Eigen::Matrix3d R = camera.base_from_camera.linear();
+  const Eigen::Vector3d o = camera.base_from_camera.translation();
+  for (int i = 0; i < h; ++i) {
+    for (int j = 0; j < w; ++j) {
+      const Eigen::Vector3d ray_c(1, -(j + 0.5 - camera.cx) / camera.fx, -(i + 0.5 - camera.cy) / camera.fy);
+      const Eigen::Vector3d ray = R * ray_c;  // depth 1 along the optical axis
+      double t = ray.z() < 0 ? -o.z() / ray.z() : 1e9;  // the ground
+      bool crop = false;
+      if (std::abs(ray.y()) > 1e-9) {
+        const double tw = ((ray.y() > 0 ? 0.5 : -0.5) - o.y()) / ray.y();
+        const double z = o.z() + tw * ray.z();
+        if (tw > 0 && tw < t && z > 0 && z < 0.5) t = tw, crop = true;
+      }
+      if (t < 10) depth.at<float>(i, j) = static_cast<float>(t);
+      mask.at<std::uint8_t>(i, j) = crop ? 1 : 0;
+    }
+  }
+  control::ControllerParams params;
+  params.mode = "robust";
+  control::RobustRowController follower(params, camera);
+  double x = 0;
+  for (auto _ : state) {
+    auto decision = follower.step(mask, depth, geometry::Pose2{x += 0.033, 0, 0});
+    benchmark::DoNotOptimize(decision);
+  }
+  state.counters["crop_share"] = cv::countNonZero(mask) / double(w * h);
+}
+BENCHMARK(BM_RobustStep)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -11,8 +11,9 @@
 //   5. end of row       (ticks with a decision) the decision reports the row's
 //                       end: success within end_of_row_distance_m of it, else
 //                       early end of row
-//   6. row lost         (ticks with a decision) no gap for row_lost_s or more,
-//                       counted from the first decision without one
+//   6. row lost         (ticks with a decision) no row seen (no gap, or no
+//                       corridor estimate) for row_lost_s or more, counted
+//                       from the first decision without one
 //   7. stuck            from stuck_window_s on: less than stuck_progress_m of
 //                       progress since the oldest reading at most
 //                       stuck_window_s old
@@ -40,7 +41,7 @@ struct TickReading {
   bool collided = false;   // a woody core is in contact
   bool decided = false;    // the controller decided this tick (a camera tick)
   bool end_of_row = false; // the latest decision reports the row's end
-  bool row_seen = false;   // the latest decision found a gap
+  bool row_seen = false;   // the latest decision found the row (Decision::row_seen)
 };
 
 // Which check ended the run (the list above).

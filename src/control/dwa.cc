@@ -1,0 +1,97 @@
+#include "lavender/control/dwa.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lavender::control {
+namespace {
+
+// The least distance from the footprint circle at (x, y) to any obstacle.
+double clearance_at(double x, double y, const std::vector<Obstacle>& obstacles, double robot_radius_m) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : obstacles) {
+    least = std::min(least, std::hypot(o.x - x, o.y - y) - o.radius_m - robot_radius_m);
+  }
+  return least;
+}
+
+struct Rollout {
+  geometry::Pose2 end;
+  double clearance_m = 0;  // least along the arc, the start included
+  bool admissible = false;
+};
+
+// A constant (v, omega) arc from `pose`, checked every rollout_dt_s.
+Rollout roll_out(const geometry::Pose2& pose, double v, double omega, const std::vector<Obstacle>& obstacles,
+                 const DwaParams& p) {
+  Rollout r{pose, clearance_at(pose.x, pose.y, obstacles, p.robot_radius_m), false};
+  // Touching already: nothing is admissible. Inside the margin: arcs that get
+  // no nearer than now are, so that the robot can leave it.
+  if (r.clearance_m < 0) return r;
+  const double least_allowed = std::min(p.min_clearance_m, r.clearance_m) - 1e-9;
+  const int steps = std::max(1, static_cast<int>(std::ceil(p.horizon_s / p.rollout_dt_s)));
+  const double dt = p.horizon_s / steps;
+  geometry::Pose2 at = pose;
+  for (int k = 0; k < steps; ++k) {
+    if (std::abs(omega) < 1e-9) {
+      at.x += v * dt * std::cos(at.yaw);
+      at.y += v * dt * std::sin(at.yaw);
+    } else {  // the exact arc
+      const double yaw1 = at.yaw + omega * dt;
+      at.x += v / omega * (std::sin(yaw1) - std::sin(at.yaw));
+      at.y -= v / omega * (std::cos(yaw1) - std::cos(at.yaw));
+      at.yaw = yaw1;
+    }
+    r.clearance_m = std::min(r.clearance_m, clearance_at(at.x, at.y, obstacles, p.robot_radius_m));
+    // Nearer than min_clearance_m within the horizon: not admissible
+    // (collision-free over the horizon is also room to stop: at v_max the
+    // braking distance v^2 / 2a is well inside v * horizon).
+    if (r.clearance_m < least_allowed) return r;
+  }
+  r.end = at;
+  r.end.yaw = geometry::wrap_angle(at.yaw);
+  r.admissible = true;
+  return r;
+}
+
+// `count` values evenly across [lo, hi], both included (one value when they meet).
+std::vector<double> samples(double lo, double hi, int count) {
+  if (hi - lo < 1e-12) return {lo};
+  std::vector<double> out(count);
+  for (int k = 0; k < count; ++k) out[k] = lo + (hi - lo) * k / (count - 1);
+  return out;
+}
+
+}  // namespace
+
+std::optional<DwaCommand> dwa_step(const geometry::Pose2& pose, double v_now, double omega_now,
+                                   const geometry::Pose2& goal, const std::vector<Obstacle>& obstacles,
+                                   const DwaParams& p) {
+  // The dynamic window: reachable within one period, inside the limits.
+  const double v_lo = std::clamp(v_now - p.accel_max * p.period_s, 0.0, p.v_max);
+  const double v_hi = std::clamp(v_now + p.accel_max * p.period_s, 0.0, p.v_max);
+  const double w_lo = std::clamp(omega_now - p.yaw_accel_max * p.period_s, -p.omega_max, p.omega_max);
+  const double w_hi = std::clamp(omega_now + p.yaw_accel_max * p.period_s, -p.omega_max, p.omega_max);
+
+  std::optional<DwaCommand> best;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (const double v : samples(v_lo, v_hi, p.v_samples)) {
+    for (const double omega : samples(w_lo, w_hi, p.omega_samples)) {
+      const Rollout r = roll_out(pose, v, omega, obstacles, p);
+      if (!r.admissible) continue;
+      const double bearing = std::atan2(goal.y - r.end.y, goal.x - r.end.x);
+      const double distance = std::hypot(goal.x - r.end.x, goal.y - r.end.y);
+      const double score = -p.heading_weight * std::abs(geometry::wrap_angle(bearing - r.end.yaw)) -
+                           p.distance_weight * distance +
+                           p.clearance_weight * std::min(r.clearance_m, p.clearance_cap_m) + p.speed_weight * v;
+      if (score > best_score) {  // strictly: ties keep the earlier (slower, more clockwise) sample
+        best_score = score;
+        best = DwaCommand{v, omega, r.clearance_m};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace lavender::control
