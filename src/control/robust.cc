@@ -27,25 +27,23 @@ struct EdgeSample {
   double inset = std::numeric_limits<double>::infinity();  // |y - centre line|
 };
 
-// The innermost few crop points of one side in one distance bin, innermost
-// first; the bin's edge is the last of them, so that a stray pixel or two
-// nearer the centre (mask noise, a weed taken for crop) does not move it.
+// The crop points of one side in one distance bin. Its edge is the point at
+// the edge_quantile of their insets (at least edge_min_points of them), so
+// that stray pixels nearer the centre (mask noise, a weed taken for crop)
+// do not move it, however big or small the plants.
 class BinEdge {
  public:
-  void offer(const EdgeSample& e, int support) {
-    if (static_cast<int>(inner_.size()) == support && e.inset >= inner_.back().inset) return;
-    auto at = std::upper_bound(inner_.begin(), inner_.end(), e.inset,
-                               [](double inset, const EdgeSample& x) { return inset < x.inset; });
-    inner_.insert(at, e);
-    if (static_cast<int>(inner_.size()) > support) inner_.pop_back();
-  }
-  std::optional<EdgeSample> edge(int support) const {
-    if (static_cast<int>(inner_.size()) < support) return std::nullopt;
-    return inner_.back();
+  void offer(const EdgeSample& e) { points_.push_back(e); }
+  std::optional<EdgeSample> edge(double quantile, int min_points) {
+    if (static_cast<int>(points_.size()) < min_points) return std::nullopt;
+    const auto at = points_.begin() + static_cast<std::ptrdiff_t>(quantile * (points_.size() - 1));
+    std::nth_element(points_.begin(), at, points_.end(),
+                     [](const EdgeSample& a, const EdgeSample& b) { return a.inset < b.inset; });
+    return *at;
   }
 
  private:
-  std::vector<EdgeSample> inner_;
+  std::vector<EdgeSample> points_;
 };
 
 struct Fit {
@@ -112,7 +110,12 @@ void RobustRowController::move_by(const geometry::Pose2& odometry) {
   // The motion in the previous base frame.
   const double dx = c0 * dx_world + s0 * dy_world;
   const double dy = -s0 * dx_world + c0 * dy_world;
-  const double dyaw = geometry::wrap_angle(odometry.yaw - from.yaw);
+  // A skid-steer's wheels overstate its turns (the skid: about twice, with
+  // wheel_separation_multiplier 1), and a line turned too far each frame
+  // steers the robot into more turning. While the rows are in view the fit
+  // gives the direction; the wheels' turn is used only to carry the line
+  // through frames without them.
+  const double dyaw = seen_last_frame_ ? 0.0 : geometry::wrap_angle(odometry.yaw - from.yaw);
   odometry_ = odometry;
   unseen_m_ += std::hypot(dx, dy);
 
@@ -161,7 +164,7 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
       const double inset = std::abs(offset);
       if (inset > reach) continue;
       edge[offset > 0 ? kLeft : kRight][static_cast<int>(in_base.x() / p.bin_m)].offer(
-          {in_base.x(), in_base.y(), inset}, p.edge_support);
+          {in_base.x(), in_base.y(), inset});
     }
   }
 
@@ -169,10 +172,22 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   std::array<std::optional<Fit>, 2> side;
   for (int s : {kLeft, kRight}) {
     std::vector<EdgeSample> found;
-    for (const BinEdge& bin : edge[s]) {
-      if (const auto e = bin.edge(p.edge_support)) found.push_back(*e);
+    for (BinEdge& bin : edge[s]) {
+      if (const auto e = bin.edge(p.edge_quantile, p.edge_min_points)) found.push_back(*e);
     }
     side[s] = fit_side(found, p);
+  }
+
+  // A side far from where the last line put it (a fit to the wrong plants,
+  // a row seen through a hole) is no measurement.
+  if (seen_once_) {
+    const double predicted[2] = {line_.y_at_reference_m + half_width_m_, line_.y_at_reference_m - half_width_m_};
+    for (int s : {kLeft, kRight}) {
+      if (side[s] && (std::abs(side[s]->y_at_reference - predicted[s]) > p.gate_m ||
+                      std::abs(side[s]->slope - line_.slope) > p.gate_slope)) {
+        side[s].reset();
+      }
+    }
   }
 
   // 3. Both sides: the centre between them, unless their width jumped (a
@@ -191,15 +206,24 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
       half_width_m_ += p.width_smoothing * (width - half_width_m_);
     }
   }
+  std::optional<CentreLine> measured;
   if (side[kLeft] && side[kRight]) {
-    line_ = {0.5 * (side[kLeft]->y_at_reference + side[kRight]->y_at_reference),
-             0.5 * (side[kLeft]->slope + side[kRight]->slope)};
+    measured = {0.5 * (side[kLeft]->y_at_reference + side[kRight]->y_at_reference),
+                0.5 * (side[kLeft]->slope + side[kRight]->slope)};
   } else if (side[kLeft]) {
-    line_ = {side[kLeft]->y_at_reference - half_width_m_, side[kLeft]->slope};
+    measured = {side[kLeft]->y_at_reference - half_width_m_, side[kLeft]->slope};
   } else if (side[kRight]) {
-    line_ = {side[kRight]->y_at_reference + half_width_m_, side[kRight]->slope};
+    measured = {side[kRight]->y_at_reference + half_width_m_, side[kRight]->slope};
   }
-  const bool seen = side[kLeft] || side[kRight];
+  if (measured) {
+    // The offset where the data is, as measured; the direction, noisier
+    // (a short fit's slope), blended into the last.
+    const double slope = seen_once_ ? line_.slope + p.heading_smoothing * (measured->slope - line_.slope)
+                                    : measured->slope;
+    line_ = {measured->y_at_reference_m, slope};
+  }
+  const bool seen = measured.has_value();
+  seen_last_frame_ = seen;
   if (seen) {
     seen_once_ = true;
     unseen_m_ = 0;

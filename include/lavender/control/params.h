@@ -23,11 +23,13 @@ struct RobustParams {
   double lookahead_m = 1.2;
   // Distance-ahead bins in which each side's innermost crop is its edge.
   double bin_m = 0.1;
-  // A bin's edge is its edge_support-th innermost crop point (of the pixels
-  // sampled, every second of every second row): stray pixels nearer the
-  // centre, mask noise or a weed taken for crop, do not move it (on 30 varied
-  // rows with the network: RMSE 0.043 m with 1, 0.036 m with 3, 0.032 m with 15).
-  int edge_support = 15;
+  // A bin's edge is the crop point at this quantile of the insets from the
+  // centre line (of the pixels sampled, every second of every second row),
+  // from at least edge_min_points of them: stray pixels nearer the centre,
+  // mask noise or a weed taken for crop, do not move it, for big plants and
+  // small ones alike.
+  double edge_quantile = 0.1;
+  int edge_min_points = 3;
   // A side is fitted only from at least this many bins spanning at least
   // min_span_m: the last bins of a row's end give no direction worth following.
   int min_bins = 3;
@@ -50,6 +52,15 @@ struct RobustParams {
   // Both sides seen, but their half-width differs from the tracked one by
   // more than this: the side that moved most is a hole or a stray, and dropped.
   double width_jump_m = 0.1;
+  // Once the row has been seen, a side whose edge lies more than gate_m
+  // from where the last line puts it, or whose direction differs from the
+  // line's by more than gate_slope, is dropped: a fit to the wrong plants
+  // would otherwise turn the line, and the next frame's sides with it.
+  double gate_m = 0.15;
+  double gate_slope = 0.12;
+  // Weight of a new measurement of the rows' direction (a short fit's slope
+  // is noisy: sd about 0.04 on mature rows, more on young ones).
+  double heading_smoothing = 0.2;
   // Weight of a new half-width measurement in the tracked one.
   double width_smoothing = 0.2;
   // The row ends once no side has been fitted over this much travel: longer
@@ -68,7 +79,8 @@ struct RobustParams {
     v("range_m", range_m, config::positive());
     v("lookahead_m", lookahead_m, config::positive());
     v("bin_m", bin_m, config::positive());
-    v("edge_support", edge_support, config::int_at_least(1));
+    v("edge_quantile", edge_quantile, config::in_range(0, 1));
+    v("edge_min_points", edge_min_points, config::int_at_least(1));
     v("min_bins", min_bins, config::int_at_least(2));
     v("min_span_m", min_span_m, config::positive());
     v("max_half_width_m", max_half_width_m, config::positive());
@@ -77,6 +89,9 @@ struct RobustParams {
     v("side_margin_m", side_margin_m, config::positive());
     v("trim_m", trim_m, config::positive());
     v("width_jump_m", width_jump_m, config::positive());
+    v("gate_m", gate_m, config::positive());
+    v("gate_slope", gate_slope, config::positive());
+    v("heading_smoothing", heading_smoothing, config::in_range(0, 1));
     v("width_smoothing", width_smoothing, config::in_range(0, 1));
     v("end_confirm_m", end_confirm_m, config::non_negative());
     v("turn_gain", turn_gain, config::positive());

@@ -66,6 +66,7 @@ class RobustRowController {
   bool width_known_ = false;               // both sides have been fitted together once
   bool seen_once_ = false;                 // a side has been fitted since the start
   double unseen_m_ = 0;                    // travelled since a side was last fitted
+  bool seen_last_frame_ = false;           // a side was fitted on the last frame
   double omega_ = 0;                       // the last command's yaw rate (rate limit)
   std::optional<geometry::Pose2> odometry_;  // at the last frame
 };
