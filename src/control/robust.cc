@@ -180,7 +180,7 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
 
   // A side far from where the last line put it (a fit to the wrong plants,
   // a row seen through a hole) is no measurement.
-  if (seen_once_) {
+  if (width_known_) {
     const double predicted[2] = {line_.y_at_reference_m + half_width_m_, line_.y_at_reference_m - half_width_m_};
     for (int s : {kLeft, kRight}) {
       if (side[s] && (std::abs(side[s]->y_at_reference - predicted[s]) > p.gate_m ||
@@ -190,9 +190,14 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
     }
   }
 
-  // 3. Both sides: the centre between them, unless their width jumped (a
-  // hole on one side, the next row seen through it, a weed): then the side
-  // that moved most from where the last line put it is dropped.
+  // 3. Both sides: the centre between them, unless they disagree in
+  // direction (one is a fit to the wrong plants: the one turned most from the
+  // last line is dropped) or their width jumped (a hole on one side, the next
+  // row seen through it, a weed: the side that moved most is dropped).
+  if (side[kLeft] && side[kRight] && std::abs(side[kLeft]->slope - side[kRight]->slope) > 2 * p.gate_slope) {
+    const bool left_worse = std::abs(side[kLeft]->slope - line_.slope) > std::abs(side[kRight]->slope - line_.slope);
+    side[left_worse ? kLeft : kRight].reset();
+  }
   if (side[kLeft] && side[kRight]) {
     const double width = 0.5 * (side[kLeft]->y_at_reference - side[kRight]->y_at_reference);
     if (!width_known_) {
@@ -218,8 +223,8 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   if (measured) {
     // The offset where the data is, as measured; the direction, noisier
     // (a short fit's slope), blended into the last.
-    const double slope = seen_once_ ? line_.slope + p.heading_smoothing * (measured->slope - line_.slope)
-                                    : measured->slope;
+    // From the start's line, straight ahead: the robot starts roughly along the row.
+    const double slope = line_.slope + p.heading_smoothing * (measured->slope - line_.slope);
     line_ = {measured->y_at_reference_m, slope};
   }
   const bool seen = measured.has_value();

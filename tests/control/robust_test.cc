@@ -92,7 +92,9 @@ TEST(RobustFollower, EstimatesOffsetHeadingAndWidthFromRenderedRows) {
       Drive drive({});
       const double yaw = yaw_deg * std::numbers::pi / 180;
       Decision d;
-      for (double x = 1.0; x <= 1.6; x += 0.1) d = drive.at(x, lateral, yaw);
+      // The direction settles from the start's straight-ahead line
+      // (heading_smoothing) over some frames.
+      for (int k = 0; k < 15; ++k) d = drive.at(1.5, lateral, yaw);
       ASSERT_TRUE(d.row) << lateral << " " << yaw_deg;
       EXPECT_TRUE(d.row->left_seen && d.row->right_seen);
       // The centre line in the base frame: the robot is `lateral` left of
