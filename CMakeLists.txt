@@ -36,7 +36,7 @@ set(LAVENDER_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/lavender")
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 include(cmake/lavender.cmake)
 
@@ -50,7 +50,10 @@ if(LAVENDER_BUILD_BENCHMARKS)
 endif()
 
 # One library per module; the order follows the dependencies.
-set(LAVENDER_MODULES common config geometry io control perception nn replay mesh field render physics sim)
+set(LAVENDER_MODULES common config geometry io control perception nn replay mesh field render physics sim bag video)
+if(LAVENDER_FUZZ)
+  list(REMOVE_ITEM LAVENDER_MODULES bag video)  # recorders: no loader to fuzz
+endif()
 foreach(module IN LISTS LAVENDER_MODULES)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

@@ -11,7 +11,12 @@ packages=(
   liburdfdom-dev                     # robot description
   libegl-dev libgl-dev libepoxy-dev  # EGL + OpenGL headers and loader
   libegl-mesa0 libgl1-mesa-dri       # Mesa's EGL and llvmpipe (no GPU needed)
-  libopencv-dev                      # images
+  libopencv-dev                      # images; run videos (videoio, FFmpeg backend)
+  # ROS 1 bags without ROS (src/bag): Debian's rosbag C++ library and the
+  # message headers; python3-rosbag reads bags back in tests/bag (with
+  # /usr/bin/python3). pluginlib-dev comes with rosbag's headers.
+  librosbag-storage-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libtf2-msgs-dev
+  python3-rosbag
   libeigen3-dev                      # geometry
   libtorch-dev                       # segmentation network
   libopenblas-dev                    # fast BLAS for libtorch (see below)

@@ -1,11 +1,15 @@
-// lavender replay DIR: segmentation and the controller on recorded frames,
-// one JSON object per frame on standard output.
+// lavender replay DIR|BAG: segmentation and the controller on recorded
+// frames (a folder, or a ROS bag's image topics), one JSON object per frame
+// on standard output; lavender export-bag BAG: a bag's frames as a folder.
+#include <fstream>
+#include <functional>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "args.h"
 #include "commands.h"
+#include "lavender/bag/reader.h"
 #include "lavender/common/error.h"
 #include "lavender/config/visit.h"
 #include "lavender/control/controller.h"
@@ -40,13 +44,75 @@ nlohmann::json frame_json(long long index, const control::Decision& d) {
   return j;
 }
 
+// The bag topic options of replay and export-bag.
+ArgParser& topic_options(ArgParser& parser) {
+  const bag::Topics defaults;
+  return parser.option("--rgb-topic", "TOPIC", "colour images, rgb8 or bgr8 (default " + defaults.rgb + ")")
+      .option("--depth-topic", "TOPIC", "depth aligned to colour, 16UC1 mm or 32FC1 m (default " + defaults.depth + ")")
+      .option("--mask-topic", "TOPIC", "recorded masks, mono8, nonzero = crop (default " + defaults.mask + ")");
+}
+
+bag::Topics topics_of(const Args& args) {
+  bag::Topics t;
+  t.rgb = args.value_or("--rgb-topic", t.rgb);
+  t.depth = args.value_or("--depth-topic", t.depth);
+  t.mask = args.value_or("--mask-topic", t.mask);
+  return t;
+}
+
+// A bag by its name, or by ROS 1's magic line (a bag renamed); anything else
+// is taken for a folder and refused as one.
+bool is_bag(const std::filesystem::path& input) {
+  if (input.extension() == ".bag") return true;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(input, ec)) return false;
+  char magic[9] = {};
+  std::ifstream(input, std::ios::binary).read(magic, sizeof magic);
+  return std::string(magic, sizeof magic) == "#ROSBAG V";
+}
+
+// Frames in order, each loaded at the perception size when asked for.
+struct Frames {
+  std::vector<long long> index;
+  std::function<perception::Frame(std::size_t)> load;
+};
+
+Frames folder_frames(const std::filesystem::path& dir, const replay::RecordingNeeds& needs, int w, int h) {
+  auto files = std::make_shared<std::vector<replay::FrameFiles>>(replay::scan_recording(dir, needs));
+  // Every frame is read once before any output, so bad input fails before work starts.
+  for (const auto& f : *files) replay::load_frame(f, needs, w, h);
+  Frames out;
+  for (const auto& f : *files) out.index.push_back(f.index);
+  out.load = [files, needs, w, h](std::size_t i) { return replay::load_frame((*files)[i], needs, w, h); };
+  return out;
+}
+
+// A bag is checked through when opened (bag/reader.h).
+Frames bag_frames(const std::filesystem::path& file, const bag::Topics& topics, const replay::RecordingNeeds& needs,
+                  int w, int h) {
+  auto frames = std::make_shared<bag::BagFrames>(file, topics, bag::FrameNeeds{.rgb = needs.rgb, .mask = needs.mask});
+  if (frames->unpaired() > 0) {
+    std::cerr << "lavender replay: " << file.string() << ": " << frames->unpaired()
+              << " frame(s) without a partner within half a frame period skipped\n";
+  }
+  Frames out;
+  for (std::size_t i = 0; i < frames->size(); ++i) out.index.push_back(static_cast<long long>(i));
+  out.load = [frames, w, h](std::size_t i) {
+    const perception::Frame f = frames->load(i);
+    return replay::fit_frame(f.rgb, f.depth_m, f.mask, w, h);
+  };
+  return out;
+}
+
 }  // namespace
 
 int cmd_replay(const Argv& argv) {
-  const auto args = ArgParser("replay", "Runs segmentation and the histogram controller on a folder of recorded\n"
-                                        "frames (NNNNNN_rgb.png, NNNNNN_depth.png in 16-bit mm, NNNNNN_mask.png)\n"
-                                        "in index order, printing one JSON object per frame.")
-                        .positional("DIR", "folder of recorded frames")
+  ArgParser parser("replay", "Runs segmentation and the histogram controller on a folder of recorded\n"
+                            "frames (NNNNNN_rgb.png, NNNNNN_depth.png in 16-bit mm, NNNNNN_mask.png)\n"
+                            "in index order, or on a ROS bag's colour and depth images paired by stamp,\n"
+                            "printing one JSON object per frame.");
+  const auto args = topic_options(parser)
+                        .positional("DIR|BAG", "folder of recorded frames, or a ROS 1 bag (.bag)")
                         .option("--segmenter", "mask|colour|nn", "how masks are made (default: perception.segmenter, nn)")
                         .option("--config", "FILE", "YAML file with controller: and perception: sections")
                         .repeated("--set", "KEY=VALUE", "override one key, e.g. controller.window=5")
@@ -65,28 +131,53 @@ int cmd_replay(const Argv& argv) {
 
   const replay::RecordingNeeds needs{.rgb = cfg.perception.segmenter != "mask",
                                      .mask = cfg.perception.segmenter == "mask"};
-  const auto frames = replay::scan_recording(args->positional()[0], needs);
   const int w = cfg.perception.width, h = cfg.perception.height;
-  // Every frame is read once before any output, so bad input fails before work starts.
-  for (const auto& f : frames) replay::load_frame(f, needs, w, h);
+  const std::filesystem::path input = args->positional()[0];
+  const bool bag_input = is_bag(input);
+  if (!bag_input) {
+    for (const char* o : {"--rgb-topic", "--depth-topic", "--mask-topic"}) {
+      if (args->value(o)) throw InputError(std::string(o) + ": only for a bag, but " + input.string() + " is a folder");
+    }
+  }
+  const Frames frames = bag_input ? bag_frames(input, topics_of(*args), needs, w, h) : folder_frames(input, needs, w, h);
 
   auto segmenter = make_segmenter(cfg.perception);
   control::RowController controller(cfg.controller);
   const auto overlay_dir = args->value("--overlay");
   if (overlay_dir) io::create_output_folder(*overlay_dir, "--overlay " + *overlay_dir);
-  for (const auto& f : frames) {
-    const perception::Frame frame = replay::load_frame(f, needs, w, h);
+  for (std::size_t i = 0; i < frames.index.size(); ++i) {
+    const perception::Frame frame = frames.load(i);
     const cv::Mat mask = segmenter->segment(frame);
     const control::Decision decision = controller.step(mask, frame.depth_m);
-    std::cout << frame_json(f.index, decision).dump() << "\n";
+    std::cout << frame_json(frames.index[i], decision).dump() << "\n";
     if (overlay_dir) {
       char name[32];
-      std::snprintf(name, sizeof name, "%06lld_overlay.png", f.index);
+      std::snprintf(name, sizeof name, "%06lld_overlay.png", frames.index[i]);
       io::write_bgr(std::filesystem::path(*overlay_dir) / name,
                     replay::draw_decision(frame.rgb, mask, decision, cfg.controller));
     }
   }
   std::cout.flush();
+  return kExitOk;
+}
+
+int cmd_export_bag(const Argv& argv) {
+  ArgParser parser("export-bag", "Writes a ROS bag's camera frames as a replay folder: NNNNNN_rgb.png,\n"
+                                 "NNNNNN_depth.png (16-bit mm) and NNNNNN_mask.png when the bag has masks,\n"
+                                 "colour and depth paired by stamp as lavender replay pairs them.");
+  const auto args = topic_options(parser)
+                        .positional("BAG", "a ROS 1 bag")
+                        .option("--out", "DIR", "the folder to write (created; must be empty if it exists)")
+                        .parse(argv);
+  if (!args) return kExitOk;
+  const auto out = args->value("--out");
+  if (!out) throw InputError("export-bag: --out DIR is required");
+  const bag::BagFrames frames(args->positional()[0], topics_of(*args), {});
+  io::create_output_folder(*out, "--out " + *out);
+  const std::size_t n = bag::export_frames(frames, *out);
+  std::cerr << "lavender export-bag: " << n << " frame(s) in " << *out;
+  if (frames.unpaired() > 0) std::cerr << ", " << frames.unpaired() << " without a partner skipped";
+  std::cerr << "\n";
   return kExitOk;
 }
 

@@ -18,6 +18,7 @@
 #include "lavender/sim/plan_reports.h"
 #include "lavender/sim/report.h"
 #include "lavender/sim/shard.h"
+#include "recorders.h"
 #include "segmenters.h"
 
 namespace lavender::app {
@@ -54,6 +55,8 @@ int cmd_run(const Argv& argv) {
           .option("-j", "N", "runs at once: worker processes, each running run after run (default 1)")
           .repeated("--set", "KEY=VALUE", "override a scenario key, e.g. controller.v_max=0.4")
           .flag("--resume", "skip runs already finished with the same configuration")
+          .flag("--bag", "record each run as a ROS bag, run.bag in its folder (loop.record_bag=true)")
+          .flag("--video", "record each run as a video, run.mp4 in its folder (loop.record_video=true)")
           .option("--shard", "K/N",
                   "run only the K-th of N parts of the run list, and write shard.json; join the parts with lavender merge")
           .parse(argv);
@@ -66,7 +69,10 @@ int cmd_run(const Argv& argv) {
   const std::optional<sim::ShardSpec> shard =
       args->value("--shard") ? std::optional(sim::parse_shard(*args->value("--shard"))) : std::nullopt;
   // Everything is read and checked here, before any run starts.
-  const sim::Plan plan = sim::make_plan(scenario, args->values("--set"));
+  std::vector<std::string> sets = args->values("--set");
+  if (args->flag("--bag")) sets.emplace_back("loop.record_bag=true");
+  if (args->flag("--video")) sets.emplace_back("loop.record_video=true");
+  const sim::Plan plan = sim::make_plan(scenario, sets);
   const sim::PlanOutline outline = sim::outline_of(plan);
   const fs::path out = args->value("--out") ? fs::path(*args->value("--out")) : fs::path("results") / plan.name;
 
@@ -91,6 +97,7 @@ int cmd_run(const Argv& argv) {
   options.jobs = jobs;
   options.resume = args->flag("--resume");
   options.progress_bar = ::isatty(STDERR_FILENO) != 0;
+  options.make_recorders = make_recorders;
   options.on_start = [&](std::size_t item) {
     VariantProgress& v = variants[variant_of[item]];
     if (!v.started) v.started = Clock::now();
@@ -104,7 +111,7 @@ int cmd_run(const Argv& argv) {
     // The scenario by its absolute path: the command that completes the
     // shard may run from another folder.
     const sim::ShardManifest manifest{outline, sim::plan_hash(plan), sim::software_json(), *shard,
-                                      fs::absolute(scenario).lexically_normal().string(), args->values("--set")};
+                                      fs::absolute(scenario).lexically_normal().string(), sets};
     io::write_file_atomic(out / "shard.json", sim::shard_json(manifest).dump(2) + "\n");
   }
   std::cerr << "lavender run: " << plan.name << ": "

@@ -21,6 +21,7 @@ const std::vector<Command>& commands();
 
 int cmd_run(const Argv& argv);
 int cmd_replay(const Argv& argv);
+int cmd_export_bag(const Argv& argv);
 int cmd_regress(const Argv& argv);
 int cmd_merge(const Argv& argv);
 int cmd_render(const Argv& argv);

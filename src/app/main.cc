@@ -13,7 +13,8 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"run", "closed-loop runs of a scenario: tables, plots, trajectories", cmd_run},
       {"field", "generate a field from a world spec: field.json and a top view", cmd_field},
-      {"replay", "run segmentation and the controller on recorded frames", cmd_replay},
+      {"replay", "run segmentation and the controller on recorded frames or a ROS bag", cmd_replay},
+      {"export-bag", "write a ROS bag's camera frames as a replay folder", cmd_export_bag},
       {"merge", "join the folders of a sharded run (run --shard K/N) into one result", cmd_merge},
       {"regress", "compare results with a baseline; exit 1 when they regressed", cmd_regress},
       {"render", "render one RGB-D frame with exact labels at a pose in a field", cmd_render},

@@ -41,20 +41,39 @@ cv::Mat read_rgb(const fs::path& file) {
   return rgb;
 }
 
+cv::Mat depth_m_from_mm(const cv::Mat& mm16) {
+  CV_Assert(mm16.type() == CV_16UC1);
+  // mm / 1000 rounded once to the nearest float (convertTo's float
+  // multiplication by 0.001 can land one ulp off).
+  cv::Mat metres(mm16.size(), CV_32FC1);
+  for (int i = 0; i < mm16.rows; ++i) {
+    const auto* mm = mm16.ptr<std::uint16_t>(i);
+    auto* m = metres.ptr<float>(i);
+    for (int j = 0; j < mm16.cols; ++j) m[j] = static_cast<float>(mm[j] / 1000.0);
+  }
+  return metres;
+}
+
+cv::Mat depth_mm_from_m(const cv::Mat& depth_m) {
+  CV_Assert(depth_m.type() == CV_32FC1);
+  cv::Mat mm(depth_m.size(), CV_16UC1);
+  for (int i = 0; i < depth_m.rows; ++i) {
+    const float* d = depth_m.ptr<float>(i);
+    auto* o = mm.ptr<std::uint16_t>(i);
+    for (int j = 0; j < depth_m.cols; ++j) {
+      const double v = std::isfinite(d[j]) && d[j] > 0 ? std::round(d[j] * 1000.0) : 0.0;
+      o[j] = static_cast<std::uint16_t>(std::min(v, 65535.0));
+    }
+  }
+  return mm;
+}
+
 cv::Mat read_depth_mm_png(const fs::path& file) {
   cv::Mat img = read_any(file);
   if (img.type() != CV_16UC1) {
     throw InputError(file.string() + ": depth must be a single-channel 16-bit PNG in millimetres");
   }
-  // mm / 1000 rounded once to the nearest float (convertTo's float
-  // multiplication by 0.001 can land one ulp off).
-  cv::Mat metres(img.size(), CV_32FC1);
-  for (int i = 0; i < img.rows; ++i) {
-    const auto* mm = img.ptr<std::uint16_t>(i);
-    auto* m = metres.ptr<float>(i);
-    for (int j = 0; j < img.cols; ++j) m[j] = static_cast<float>(mm[j] / 1000.0);
-  }
-  return metres;
+  return depth_m_from_mm(img);
 }
 
 cv::Mat read_mask(const fs::path& file) {
@@ -77,17 +96,7 @@ void write_rgb(const fs::path& file, const cv::Mat& rgb) {
 }
 
 void write_depth_mm_png(const fs::path& file, const cv::Mat& depth_m) {
-  CV_Assert(depth_m.type() == CV_32FC1);
-  cv::Mat mm(depth_m.size(), CV_16UC1);
-  for (int i = 0; i < depth_m.rows; ++i) {
-    const float* d = depth_m.ptr<float>(i);
-    auto* o = mm.ptr<std::uint16_t>(i);
-    for (int j = 0; j < depth_m.cols; ++j) {
-      const double v = std::isfinite(d[j]) && d[j] > 0 ? std::round(d[j] * 1000.0) : 0.0;
-      o[j] = static_cast<std::uint16_t>(std::min(v, 65535.0));
-    }
-  }
-  write_encoded(file, mm);
+  write_encoded(file, depth_mm_from_m(depth_m));
 }
 
 void write_gray(const fs::path& file, const cv::Mat& gray8) {

@@ -27,6 +27,10 @@ void tint(cv::Mat& bgr, const cv::Mat& where01, const cv::Scalar& colour, double
 
 }  // namespace
 
+cv::Size decision_picture_size(cv::Size mask) {
+  return {mask.width * kScale, mask.height * kScale + kHistogramHeight + kTextHeight};
+}
+
 cv::Mat draw_decision(const cv::Mat& background, const cv::Mat& mask, const control::Decision& decision,
                       const control::ControllerParams& params) {
   const int w = mask.cols, h = mask.rows;
@@ -42,7 +46,7 @@ cv::Mat draw_decision(const cv::Mat& background, const cv::Mat& mask, const cont
   cv::resize(frame, frame, {w * kScale, h * kScale}, 0, 0, cv::INTER_NEAREST);
 
   const int W = w * kScale;
-  cv::Mat out(h * kScale + kHistogramHeight + kTextHeight, W, CV_8UC3, cv::Scalar(30, 30, 30));
+  cv::Mat out(decision_picture_size(mask.size()), CV_8UC3, cv::Scalar(30, 30, 30));
   frame.copyTo(out(cv::Rect(0, 0, W, h * kScale)));
 
   const auto col_x = [](double j) { return static_cast<int>((j + 0.5) * kScale); };

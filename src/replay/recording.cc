@@ -57,8 +57,15 @@ cv::Mat resized(const cv::Mat& img, int width, int height, int interpolation) {
 
 }  // namespace
 
-perception::Frame load_frame(const FrameFiles& files, const RecordingNeeds& needs, int width, int height) {
+perception::Frame fit_frame(const cv::Mat& rgb, const cv::Mat& depth_m, const cv::Mat& mask, int width, int height) {
   perception::Frame frame;
+  if (!rgb.empty()) frame.rgb = resized(rgb, width, height, cv::INTER_AREA);
+  if (!mask.empty()) frame.mask = resized(mask, width, height, cv::INTER_NEAREST);
+  frame.depth_m = resized(depth_m, width, height, cv::INTER_NEAREST);
+  return frame;
+}
+
+perception::Frame load_frame(const FrameFiles& files, const RecordingNeeds& needs, int width, int height) {
   const cv::Mat depth = io::read_depth_mm_png(*files.depth);
   const auto same_size = [&](const cv::Mat& img, const fs::path& file) {
     if (img.size() != depth.size()) {
@@ -67,20 +74,16 @@ perception::Frame load_frame(const FrameFiles& files, const RecordingNeeds& need
                        std::to_string(depth.cols) + "x" + std::to_string(depth.rows));
     }
   };
-  if (needs.rgb || files.rgb) {
-    if (files.rgb) {
-      const cv::Mat rgb = io::read_rgb(*files.rgb);
-      same_size(rgb, *files.rgb);
-      frame.rgb = resized(rgb, width, height, cv::INTER_AREA);
-    }
+  cv::Mat rgb, mask;
+  if (files.rgb) {
+    rgb = io::read_rgb(*files.rgb);
+    same_size(rgb, *files.rgb);
   }
   if (needs.mask) {
-    const cv::Mat mask = io::read_mask(*files.mask);
+    mask = io::read_mask(*files.mask);
     same_size(mask, *files.mask);
-    frame.mask = resized(mask, width, height, cv::INTER_NEAREST);
   }
-  frame.depth_m = resized(depth, width, height, cv::INTER_NEAREST);
-  return frame;
+  return fit_frame(rgb, depth, mask, width, height);
 }
 
 }  // namespace lavender::replay

@@ -8,6 +8,7 @@
 
 #include "lavender/common/stopwatch.h"
 #include "lavender/sim/metrics.h"
+#include "lavender/sim/recorder.h"
 
 namespace lavender::sim {
 namespace {
@@ -231,17 +232,61 @@ RunResult finish(RunState&& run) {
   return r;
 }
 
+namespace {
+
+// Calls `progress` about once per simulated second.
+class ProgressEvery {
+ public:
+  explicit ProgressEvery(const ProgressFn& progress) : progress_(progress) {}
+  void operator()(const RunState& run) {
+    if (progress_ && run.t_s() >= next_s_) {
+      progress_(run.t_s());
+      next_s_ += 1.0;
+    }
+  }
+
+ private:
+  const ProgressFn& progress_;
+  double next_s_ = 1.0;
+};
+
+}  // namespace
+
 RunResult simulate(const World& world, const RunPlan& plan, render::View& view,
                    perception::Segmenter& segmenter, const ProgressFn& progress) {
   RunState run = start_run(world, plan);
-  double next_progress_s = 1.0;
-  while (step(world, run, view, segmenter)) {
-    if (progress && run.t_s() >= next_progress_s) {
-      progress(run.t_s());
-      next_progress_s += 1.0;
-    }
-  }
+  ProgressEvery report(progress);
+  while (step(world, run, view, segmenter)) report(run);
   return finish(std::move(run));
+}
+
+RunResult simulate_recorded(const World& world, const RunPlan& plan, render::View& view,
+                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress) {
+  RunState run = start_run(world, plan);
+  for (auto& r : recorders) r->begin(world, run);
+  const auto after = [&](Stage stage) {
+    for (auto& r : recorders) r->after(stage, world, run);
+  };
+  ProgressEvery report(progress);
+  for (;;) {
+    sense(run, view);
+    after(Stage::kSense);
+    perceive(run, segmenter);
+    after(Stage::kPerceive);
+    decide(run);
+    after(Stage::kDecide);
+    actuate(run);
+    after(Stage::kActuate);
+    record(world, run);
+    after(Stage::kRecord);
+    monitor(run);
+    after(Stage::kMonitor);
+    if (run.ended()) break;
+    report(run);
+  }
+  RunResult result = finish(std::move(run));
+  for (auto& r : recorders) r->end(result);
+  return result;
 }
 
 }  // namespace lavender::sim

@@ -38,8 +38,10 @@ struct Worker::CachedField {
   std::unique_ptr<const render::Scene> scene;
 };
 
-Worker::Worker(SegmenterFactory make_segmenter, std::size_t max_fields)
-    : make_segmenter_(std::move(make_segmenter)), max_fields_(std::max<std::size_t>(1, max_fields)) {}
+Worker::Worker(SegmenterFactory make_segmenter, std::size_t max_fields, RecorderFactory make_recorders)
+    : make_segmenter_(std::move(make_segmenter)),
+      make_recorders_(std::move(make_recorders)),
+      max_fields_(std::max<std::size_t>(1, max_fields)) {}
 
 // The Scenes go before the Context they upload into.
 Worker::~Worker() { fields_.clear(); }
@@ -132,7 +134,14 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
     Stopwatch t(setup.view_s);
     view = std::make_unique<render::View>(*cached.scene);
   }
-  Finished done{simulate(*cached.world, plan, *view, seg, progress), {}};
+  Recorders recorders;
+  if (make_recorders_) {
+    fs::create_directories(run_dir);
+    recorders = make_recorders_(plan, run_dir);
+  }
+  Finished done{recorders.empty() ? simulate(*cached.world, plan, *view, seg, progress)
+                                  : simulate_recorded(*cached.world, plan, *view, seg, recorders, progress),
+                {}};
   RunResult& r = done.result;
   setup.start_s = r.timing.setup.start_s;
   r.timing.setup = setup;

@@ -12,6 +12,7 @@
 namespace lavender::sim {
 
 [[noreturn]] void worker_main(int fd, const std::vector<BatchItem>& items, const std::vector<const RunPlan*>& prepare,
-                              const SegmenterFactory& make_segmenter, std::size_t fields);
+                              const SegmenterFactory& make_segmenter, std::size_t fields,
+                              const RecorderFactory& make_recorders);
 
 }  // namespace lavender::sim

@@ -11,6 +11,11 @@
 
 namespace lavender::io {
 
+// Depth in memory (CV_32F metres) and as the files and bags hold it
+// (CV_16U millimetres, 0 = no reading): rounded to the mm, clamped to 65.535 m.
+cv::Mat depth_mm_from_m(const cv::Mat& depth_m);
+cv::Mat depth_m_from_mm(const cv::Mat& mm16);
+
 // Readers throw InputError naming the file and what is wrong with it.
 cv::Mat read_rgb(const std::filesystem::path& file);
 cv::Mat read_depth_mm_png(const std::filesystem::path& file);  // -> CV_32F metres

@@ -15,4 +15,7 @@ namespace lavender::replay {
 cv::Mat draw_decision(const cv::Mat& background, const cv::Mat& mask, const control::Decision& decision,
                       const control::ControllerParams& params);
 
+// The size of draw_decision's picture for a mask of `mask_size`.
+cv::Size decision_picture_size(cv::Size mask_size);
+
 }  // namespace lavender::replay

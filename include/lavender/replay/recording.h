@@ -26,6 +26,10 @@ struct RecordingNeeds {
 // lacks a file it needs (the message names the missing file).
 std::vector<FrameFiles> scan_recording(const std::filesystem::path& dir, const RecordingNeeds& needs);
 
+// A frame's images (RGB and mask may be empty) resized to width x height
+// as load_frame does; the frames of a bag go through it too.
+perception::Frame fit_frame(const cv::Mat& rgb, const cv::Mat& depth_m, const cv::Mat& mask, int width, int height);
+
 // Reads one frame and resizes it to width x height (area averaging for RGB,
 // nearest neighbour for depth and masks, so no value is invented). Throws
 // InputError naming the file when an image is unreadable, a depth PNG is not

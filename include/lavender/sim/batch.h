@@ -46,6 +46,7 @@ struct BatchOptions {
   bool progress_bar = false;     // a live bar (a terminal); else one line per finished run
   double stall_timeout_s = 600;  // a running worker silent this long is killed as hung
   std::size_t fields_per_worker = 2;  // fields each worker keeps (worker.h)
+  RecorderFactory make_recorders = {};  // what each run records besides its files (recorder.h)
   // Called as an item is handed to a worker.
   std::function<void(std::size_t item)> on_start = {};
   // Called with every progress report of a run in flight: its item, the

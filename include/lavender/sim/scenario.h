@@ -91,12 +91,16 @@ struct LoopParams {
   double latency_s = 0;          // a command takes effect this long after its frame (edge inference)
   double rmse_spacing_m = 0.05;  // arc-length step of the RMSE sampling
   int trajectory_every_ticks = 8;// trajectory.csv rows: one every n physics ticks (8 = 30 Hz at 240 Hz)
+  bool record_bag = false;       // run.bag in the run's folder: frames, commands, odometry, tf (lavender run --bag)
+  bool record_video = false;     // run.mp4 in the run's folder: each frame's decision and a top view (--video)
   template <class V>
   void visit(V& v) {
     v("camera_rate_hz", camera_rate_hz, config::positive());
     v("latency_s", latency_s, config::non_negative());
     v("rmse_spacing_m", rmse_spacing_m, config::positive());
     v("trajectory_every_ticks", trajectory_every_ticks, config::int_at_least(1));
+    v("record_bag", record_bag);
+    v("record_video", record_video);
   }
 };
 

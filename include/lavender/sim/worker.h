@@ -32,6 +32,7 @@
 #include "lavender/physics/urdf_model.h"
 #include "lavender/render/context.h"
 #include "lavender/render/scene.h"
+#include "lavender/sim/recorder.h"
 #include "lavender/sim/report.h"
 #include "lavender/sim/run.h"
 #include "lavender/sim/world.h"
@@ -43,8 +44,10 @@ using SegmenterFactory = std::function<std::unique_ptr<perception::Segmenter>(co
 class Worker {
  public:
   // `max_fields`: how many fields (with their physics and render scenes) to
-  // keep; the least recently used goes first.
-  explicit Worker(SegmenterFactory make_segmenter, std::size_t max_fields = 2);
+  // keep; the least recently used goes first. `make_recorders`: the
+  // recorders a run asks for (recorder.h); none, or none asked for, runs
+  // plain simulate().
+  explicit Worker(SegmenterFactory make_segmenter, std::size_t max_fields = 2, RecorderFactory make_recorders = {});
   ~Worker();
   Worker(const Worker&) = delete;
   Worker& operator=(const Worker&) = delete;
@@ -55,6 +58,7 @@ class Worker {
   void prepare(const std::vector<const RunPlan*>& runs);
 
   // Runs `plan` and writes its files into `run_dir` (created if missing):
+  // the recorders' files (run.bag, run.mp4) as the run ends, then
   // trajectory.csv, trajectory.tum, events.jsonl, trajectory.png and, last,
   // result.json, whose presence marks the run finished. Returns the result
   // and the texts written. Exceptions propagate; nothing is cached from a
@@ -76,6 +80,7 @@ class Worker {
   CachedField& field(const RunPlan& plan, SetupTiming& setup);
 
   SegmenterFactory make_segmenter_;
+  RecorderFactory make_recorders_;
   std::size_t max_fields_;
   SetupTiming prepared_;  // what prepare() took, not yet counted
   // Declared first, destroyed last: every Scene below uploads into it.

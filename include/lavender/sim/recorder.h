@@ -1,0 +1,45 @@
+// Recorders: things that watch a run between its stages and write files of
+// their own into its folder (a ROS bag, a video). The loop knows them only
+// through this interface, so the sim library links neither ROS nor a video
+// encoder; the program hands the Worker a factory (RecorderFactory) that
+// makes the recorders a run's settings ask for.
+//
+// A recorder reads RunState, never changes it, except that it may ask for
+// more render outputs in begin() (a recorder that writes colour when the
+// oracle segmenter would skip it): depth and labels are the same bytes
+// either way (render/view.h), so the run is unchanged.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "lavender/sim/run.h"
+
+namespace lavender::sim {
+
+class RunRecorder {
+ public:
+  virtual ~RunRecorder() = default;
+  // After start_run, before the first stage. May set run.outputs to kAll.
+  virtual void begin(const World& world, RunState& run) = 0;
+  // After each stage; `stage` is the one just run.
+  virtual void after(Stage stage, const World& world, const RunState& run) = 0;
+  // The run has ended and its result is made: close the file and give it
+  // its final name. A recorder destroyed without end() leaves no final file.
+  virtual void end(const RunResult& result) = 0;
+};
+
+using Recorders = std::vector<std::unique_ptr<RunRecorder>>;
+
+// The recorders one run asks for (none when it records nothing), writing
+// into run_dir (it exists when the factory is called).
+using RecorderFactory = std::function<Recorders(const RunPlan& plan, const std::filesystem::path& run_dir)>;
+
+// simulate() with every stage followed by the recorders' after(): the same
+// run, the same result.
+RunResult simulate_recorded(const World& world, const RunPlan& plan, render::View& view,
+                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress = {});
+
+}  // namespace lavender::sim

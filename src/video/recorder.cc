@@ -1,0 +1,145 @@
+#include "lavender/video/recorder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "lavender/replay/overlay.h"
+
+namespace lavender::video {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kTopWidth = 220;  // px of the top view beside the decision
+constexpr int kMargin = 10;
+const cv::Scalar kBackground(30, 30, 30);
+const cv::Scalar kSoil(60, 75, 95);
+const cv::Scalar kCanopy(90, 160, 90);
+const cv::Scalar kCore(30, 55, 95);
+const cv::Scalar kCenterline(255, 180, 0);
+const cv::Scalar kPath(0, 200, 255);
+const cv::Scalar kRobot(255, 255, 255);
+
+int even(int n) { return n + (n & 1); }
+
+// The corridor seen from above, forward (the row's +x) up, left (+y) left.
+class TopView {
+ public:
+  TopView(const field::Field& f, int corridor, int height) {
+    const auto& line = f.corridors.at(static_cast<std::size_t>(corridor)).centerline;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const auto& p : line.points()) {
+      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+    }
+    const double pad_y = std::max(f.row_pitch_m, 0.5), pad_x = 0.5;
+    x0 -= pad_x, x1 += pad_x, y0 -= pad_y, y1 += pad_y;
+    ppm_ = std::min((height - 2.0 * kMargin) / (x1 - x0), (kTopWidth - 2.0 * kMargin) / (y1 - y0));
+    x_top_ = x1, y_left_ = y1;
+    base_ = cv::Mat(height, kTopWidth, CV_8UC3, kBackground);
+    cv::rectangle(base_, px({x1, y1}), px({x0, y0}), kSoil, cv::FILLED);
+    for (const field::Instance& p : f.plants) {
+      if (p.position.x() < x0 || p.position.x() > x1 || p.position.y() < y0 || p.position.y() > y1) continue;
+      const cv::Point c = px(p.position.head<2>());
+      cv::circle(base_, c, std::max(1, static_cast<int>(p.canopy_radius_m * ppm_)), kCanopy, cv::FILLED, cv::LINE_AA);
+      cv::circle(base_, c, std::max(1, static_cast<int>(p.core_radius_m * ppm_)), kCore, cv::FILLED, cv::LINE_AA);
+    }
+    std::vector<cv::Point> centre;
+    for (const auto& p : line.points()) centre.push_back(px(p));
+    cv::polylines(base_, centre, false, kCenterline, 1, cv::LINE_AA);
+  }
+
+  cv::Point px(const Eigen::Vector2d& p) const {
+    return {kMargin + static_cast<int>(std::lround((y_left_ - p.y()) * ppm_)),
+            kMargin + static_cast<int>(std::lround((x_top_ - p.x()) * ppm_))};
+  }
+
+  // The field with the path so far and the robot at its end.
+  cv::Mat draw(const std::vector<cv::Point>& path, const geometry::Pose2& pose) const {
+    cv::Mat out = base_.clone();
+    if (path.size() > 1) cv::polylines(out, path, false, kPath, 2, cv::LINE_AA);
+    const cv::Point at = px({pose.x, pose.y});
+    const cv::Point ahead = px({pose.x + 0.4 * std::cos(pose.yaw), pose.y + 0.4 * std::sin(pose.yaw)});
+    cv::circle(out, at, 4, kRobot, cv::FILLED, cv::LINE_AA);
+    cv::line(out, at, ahead, kRobot, 2, cv::LINE_AA);
+    return out;
+  }
+
+ private:
+  double ppm_ = 1, x_top_ = 0, y_left_ = 0;
+  cv::Mat base_;
+};
+
+class VideoRecorder final : public sim::RunRecorder {
+ public:
+  explicit VideoRecorder(const fs::path& run_dir) : part_(run_dir / "run.part.mp4"), final_(run_dir / "run.mp4") {}
+  ~VideoRecorder() override {
+    if (!writer_.isOpened()) return;
+    writer_.release();
+    std::error_code ignored;
+    fs::remove(part_, ignored);
+  }
+
+  void begin(const sim::World& world, sim::RunState& run) override {
+    // The video shows colour even when the segmenter does not read it.
+    run.outputs = render::RenderOutputs::kAll;
+    const cv::Size mask(run.params.perception.width, run.params.perception.height);
+    const cv::Size decision = replay::decision_picture_size(mask);
+    const FrameSize size = video_frame_size(mask.width, mask.height);
+    size_ = {size.width, size.height};
+    top_ = std::make_unique<TopView>(world.field, run.corridor, decision.height);
+    if (!writer_.open(part_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                      run.params.loop.camera_rate_hz, size_)) {
+      throw std::runtime_error(part_.string() + ": OpenCV's FFmpeg backend cannot write mp4v video");
+    }
+  }
+
+  void after(sim::Stage stage, const sim::World&, const sim::RunState& run) override {
+    if (stage == sim::Stage::kRecord && !run.result.trajectory.empty()) {
+      const sim::Sample& s = run.result.trajectory.back();
+      const cv::Point p = top_->px({s.pose.x, s.pose.y});
+      if (path_.empty() || path_.back() != p) path_.push_back(p);
+      return;
+    }
+    if (stage != sim::Stage::kDecide || !run.camera_tick) return;
+    cv::Mat rgb;
+    cv::resize(run.frame.rgb, rgb, run.mask.size(), 0, 0, cv::INTER_AREA);
+    const cv::Mat decision = replay::draw_decision(rgb, run.mask, run.decision, run.params.controller);
+    cv::Mat frame(size_, CV_8UC3, kBackground);
+    decision.copyTo(frame(cv::Rect(0, 0, decision.cols, decision.rows)));
+    const cv::Mat top = top_->draw(path_, run.physics->robot_state().pose);
+    top.copyTo(frame(cv::Rect(decision.cols, 0, top.cols, top.rows)));
+    writer_.write(frame);
+  }
+
+  void end(const sim::RunResult&) override {
+    writer_.release();
+    fs::rename(part_, final_);
+  }
+
+ private:
+  const fs::path part_, final_;
+  cv::VideoWriter writer_;
+  cv::Size size_;
+  std::unique_ptr<TopView> top_;
+  std::vector<cv::Point> path_;
+};
+
+}  // namespace
+
+FrameSize video_frame_size(int perception_width, int perception_height) {
+  const cv::Size d = replay::decision_picture_size({perception_width, perception_height});
+  // Even sides: MPEG-4's chroma is subsampled by two.
+  return {even(d.width + kTopWidth), even(d.height)};
+}
+
+std::unique_ptr<sim::RunRecorder> make_video_recorder(const fs::path& run_dir) {
+  return std::make_unique<VideoRecorder>(run_dir);
+}
+
+}  // namespace lavender::video

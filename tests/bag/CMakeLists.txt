@@ -1,0 +1,30 @@
+# ROS bags through `lavender`, read back with Debian's python3-rosbag: its
+# modules are /usr/bin/python3's, whatever python3 comes first on PATH.
+set(bag_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bag_check.py)
+set(bag_env "EGL_LOG_LEVEL=fatal")
+
+# The smoke scenario with --bag: the bag's contents, then its replay with the
+# recorded masks gives the loop's /cmd_vel frame by frame.
+add_test(NAME bag_record_smoke
+         COMMAND ${bag_check} record $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+# A short recording for the tests below (a fixture), itself checked the same way.
+add_test(NAME bag_record_short
+         COMMAND ${bag_check} record $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/short --set monitors.time_limit_s=1.5)
+set_tests_properties(bag_record_smoke bag_record_short PROPERTIES TIMEOUT 600 ENVIRONMENT ${bag_env})
+set_tests_properties(bag_record_short PROPERTIES FIXTURES_SETUP bag_short)
+
+# Bad bags exit 2, naming the file and the topic or the reason.
+foreach(kind missing-topic wrong-encoding truncated not-a-bag no-pairs)
+  add_test(NAME bag_bad_${kind}
+           COMMAND ${bag_check} bad ${kind} $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/short
+                   ${CMAKE_CURRENT_BINARY_DIR}/bad)
+  set_tests_properties(bag_bad_${kind} PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bag_short)
+endforeach()
+
+# export-bag writes a replay folder that replays as the bag does.
+add_test(NAME bag_export
+         COMMAND ${bag_check} export $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/short
+                 ${CMAKE_CURRENT_BINARY_DIR}/export)
+set_tests_properties(bag_export PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bag_short)

@@ -1,0 +1,257 @@
+#!/usr/bin/python3
+"""Checks of `lavender run --bag`, `lavender replay BAG` and `lavender export-bag`,
+read back with Debian's python3-rosbag (run with /usr/bin/python3, whose
+modules those are).
+
+  bag_check.py record LAVENDER SCENARIO OUT [--set K=V ...]
+      runs the scenario with --bag into OUT and checks each run's run.bag:
+      topics and types, one image, camera_info, mask and /cmd_vel per frame,
+      increasing stamps, camera_info equal to the camera model, the tf chain;
+      then replays it with the recorded masks and compares, frame by frame,
+      the commands with /cmd_vel.
+  bag_check.py bad KIND LAVENDER BAG WORK
+      derives a bad bag of KIND (missing-topic, wrong-encoding, truncated,
+      not-a-bag, no-pairs) from BAG and checks that replay exits 2 naming
+      the file and the topic or the reason.
+  bag_check.py export LAVENDER BAG WORK
+      export-bag, then the folder replay equals the bag replay.
+"""
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+
+import rosbag
+
+RGB = "/camera/color/image_raw"
+DEPTH = "/camera/aligned_depth_to_color/image_raw"
+INFO = "/camera/color/camera_info"
+LABELS = "/camera/labels"
+MASK = "/segmentation/mask"
+CMD = "/cmd_vel"
+TYPES = {
+    RGB: "sensor_msgs/Image",
+    DEPTH: "sensor_msgs/Image",
+    INFO: "sensor_msgs/CameraInfo",
+    LABELS: "sensor_msgs/Image",
+    MASK: "sensor_msgs/Image",
+    CMD: "geometry_msgs/Twist",
+    "/odom": "nav_msgs/Odometry",
+    "/ground_truth/odom": "nav_msgs/Odometry",
+    "/tf": "tf2_msgs/TFMessage",
+    "/tf_static": "tf2_msgs/TFMessage",
+}
+ENCODINGS = {RGB: "rgb8", DEPTH: "16UC1", LABELS: "mono8", MASK: "mono8"}
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAIL:", what, file=sys.stderr)
+
+
+def done():
+    if failures:
+        sys.exit("%d check(s) failed" % len(failures))
+    print("ok")
+
+
+def run(args, **kw):
+    return subprocess.run(args, capture_output=True, text=True, **kw)
+
+
+def replay_json(lavender, source, extra):
+    r = run([lavender, "replay", source] + extra)
+    if r.returncode != 0:
+        sys.exit("replay %s exited %d:\n%s" % (source, r.returncode, r.stderr))
+    return [json.loads(line) for line in r.stdout.splitlines()]
+
+
+def check_bag(bag_file, result):
+    frames = result["timing"]["frames"]
+    camera = result["config_used"]["camera"]
+    every = result["config_used"]["loop"]["trajectory_every_ticks"]
+    bag = rosbag.Bag(bag_file)
+    info = bag.get_type_and_topic_info().topics
+    for topic, type_ in TYPES.items():
+        check(topic in info, "%s: topic %s missing" % (bag_file, topic))
+        if topic in info:
+            check(info[topic].msg_type == type_, "%s: %s is %s" % (bag_file, topic, info[topic].msg_type))
+    for topic in (RGB, DEPTH, INFO, LABELS, MASK, CMD):
+        n = bag.get_message_count(topic)
+        check(n == frames, "%s: %d messages on %s, %d frames" % (bag_file, n, topic, frames))
+    check(bag.get_message_count("/tf_static") == 1, "one /tf_static")
+    n_odom, n_tf = bag.get_message_count("/odom"), bag.get_message_count("/tf")
+    check(n_odom == n_tf and n_odom > 1, "/odom %d and /tf %d messages" % (n_odom, n_tf))
+    check(bag.get_compression_info().compression == "lz4", "LZ4 chunks: %s" % (bag.get_compression_info(),))
+
+    # Stamps: increasing per topic, images of one frame share theirs.
+    stamps = {}
+    for topic, msg, t in bag.read_messages(topics=[RGB, DEPTH, INFO, LABELS, MASK]):
+        stamps.setdefault(topic, []).append(msg.header.stamp.to_nsec())
+        if topic in ENCODINGS:
+            check(msg.encoding == ENCODINGS[topic], "%s encoding %s" % (topic, msg.encoding))
+            check(msg.header.frame_id == "camera_color_optical_frame", "%s frame %s" % (topic, msg.header.frame_id))
+        if topic == INFO:
+            k = msg
+    for topic, s in stamps.items():
+        check(all(a < b for a, b in zip(s, s[1:])), "%s: stamps not increasing" % topic)
+        check(s == stamps[RGB], "%s: stamps differ from %s" % (topic, RGB))
+    period_ns = round(1e9 / result["config_used"]["loop"]["camera_rate_hz"])
+    check(stamps[RGB][0] == 0 and abs(stamps[RGB][1] - period_ns) <= 1, "first stamps %s" % stamps[RGB][:2])
+
+    # camera_info: the renderer's pinhole (render/camera.h) with ROS's pixel
+    # centres at whole numbers.
+    w, h = camera["width"], camera["height"]
+    fx = (w / 2) / math.tan(math.radians(camera["hfov_deg"]) / 2)
+    fy = (h / 2) / math.tan(math.radians(camera["vfov_deg"]) / 2)
+    K = [fx, 0, w / 2 - 0.5, 0, fy, h / 2 - 0.5, 0, 0, 1]
+    check((k.width, k.height) == (w, h), "camera_info size %dx%d" % (k.width, k.height))
+    check(all(abs(a - b) <= 1e-9 for a, b in zip(k.K, K)), "camera_info K %s, expected %s" % (list(k.K), K))
+    check(list(k.D) == [0.0] * 5 and k.distortion_model == "plumb_bob", "no distortion")
+
+    # tf: odom -> base_link -> camera_link -> camera_color_optical_frame.
+    edges = {}
+    for topic, msg, t in bag.read_messages(topics=["/tf_static", "/tf"]):
+        for tr in msg.transforms:
+            edges[tr.child_frame_id] = (tr.header.frame_id, tr.transform)
+    chain, frame = [], "camera_color_optical_frame"
+    while frame in edges and len(chain) < 10:
+        chain.append(frame)
+        frame = edges[frame][0]
+    chain.append(frame)
+    check(chain == ["camera_color_optical_frame", "camera_link", "base_link", "odom"], "tf chain %s" % chain)
+    mount = camera["mount"]
+    t = edges["camera_link"][1].translation
+    check(abs(t.x - mount["forward_m"]) < 1e-12 and abs(t.z - mount["height_m"]) < 1e-12, "camera mount %s" % t)
+    q = edges["camera_color_optical_frame"][1].rotation
+    check(max(abs(a - b) for a, b in zip((q.x, q.y, q.z, q.w), (-0.5, 0.5, -0.5, 0.5))) < 1e-12 or
+          max(abs(a + b) for a, b in zip((q.x, q.y, q.z, q.w), (-0.5, 0.5, -0.5, 0.5))) < 1e-12, "optical rotation %s" % q)
+
+    # Odometry every trajectory row, ground truth in the world frame.
+    odom = [m for _, m, _ in bag.read_messages(topics=["/odom"])]
+    truth = [m for _, m, _ in bag.read_messages(topics=["/ground_truth/odom"])]
+    check(len(odom) == len(truth) and odom[0].header.frame_id == "odom" and truth[0].header.frame_id == "world",
+          "odometry frames")
+    check(abs(odom[0].pose.pose.position.x) < 0.05, "odom starts at the start pose: %s" % odom[0].pose.pose.position)
+    dt = (odom[1].header.stamp - odom[0].header.stamp).to_sec()
+    check(abs(dt - every / result["config_used"]["physics"]["rate_hz"]) < 1e-6, "odometry period %s" % dt)
+
+    commands = [(m.linear.x, m.angular.z) for _, m, _ in bag.read_messages(topics=[CMD])]
+    bag.close()
+    return commands
+
+
+def cmd_record(lavender, scenario, out, sets):
+    extra = sum((["--set", s] for s in sets), [])
+    r = run([lavender, "run", scenario, "--bag", "--out", out] + extra)
+    if r.returncode != 0:
+        sys.exit("lavender run --bag exited %d:\n%s" % (r.returncode, r.stderr))
+    bags = sorted(glob.glob(os.path.join(out, "**", "run.bag"), recursive=True))
+    check(len(bags) > 0, "no run.bag under %s" % out)
+    check(not glob.glob(os.path.join(out, "**", "*.part"), recursive=True), "a .part file was left")
+    for bag_file in bags:
+        with open(os.path.join(os.path.dirname(bag_file), "result.json")) as f:
+            result = json.load(f)
+        commands = check_bag(bag_file, result)
+        replayed = replay_json(lavender, bag_file, ["--segmenter", "mask", "--mask-topic", MASK])
+        check(len(replayed) == len(commands), "replay: %d frames, bag: %d commands" % (len(replayed), len(commands)))
+        differ = [i for i, (j, c) in enumerate(zip(replayed, commands)) if (j["v"], j["omega"]) != c]
+        check(not differ, "replay differs from /cmd_vel at %d frame(s), first %s" % (len(differ), differ[:5]))
+        size = os.path.getsize(bag_file)
+        print("%s: %d frames, %.1f MB, %.1f kB per frame" % (bag_file, len(commands), size / 1e6,
+                                                            size / 1e3 / max(1, len(commands))))
+    done()
+
+
+def copy_bag(src, dst, keep=lambda topic: True, change=lambda topic, msg: msg):
+    with rosbag.Bag(src) as inp, rosbag.Bag(dst, "w") as out:
+        for topic, msg, t in inp.read_messages():
+            if keep(topic):
+                out.write(topic, change(topic, msg), t)
+
+
+def find_bag(path):
+    """A bag, or the first run.bag under a results folder."""
+    if os.path.isdir(path):
+        bags = sorted(glob.glob(os.path.join(path, "**", "run.bag"), recursive=True))
+        if not bags:
+            sys.exit("no run.bag under " + path)
+        return bags[0]
+    return path
+
+
+def cmd_bad(kind, lavender, bag, work):
+    bag = find_bag(bag)
+    os.makedirs(work, exist_ok=True)
+    bad = os.path.join(work, kind + ".bag")
+    expect = []
+    if kind == "missing-topic":
+        copy_bag(bag, bad, keep=lambda topic: topic != DEPTH)
+        expect = ["topic " + DEPTH, "not in the bag"]
+    elif kind == "wrong-encoding":
+        def to_bgra(topic, msg):
+            if topic == RGB:
+                msg.encoding = "bgra8"
+            return msg
+        copy_bag(bag, bad, change=to_bgra)
+        expect = ["topic " + RGB, "encoding 'bgra8'"]
+    elif kind == "truncated":
+        data = open(bag, "rb").read()
+        open(bad, "wb").write(data[: len(data) // 2])
+        expect = ["bag"]
+    elif kind == "not-a-bag":
+        open(bad, "w").write("this is not a bag\n" * 50)
+        expect = ["not a readable ROS 1 bag"]
+    elif kind == "no-pairs":
+        # Depth 1000 s later: no colour frame has a partner.
+        def shift(topic, msg):
+            if topic == DEPTH:
+                msg.header.stamp = msg.header.stamp + __import__("genpy").Duration(1000)
+            return msg
+        copy_bag(bag, bad, change=shift)
+        expect = ["no frames"]
+    else:
+        sys.exit("unknown kind " + kind)
+    r = run([lavender, "replay", bad])
+    check(r.returncode == 2, "%s: exit %d, expected 2\n%s" % (kind, r.returncode, r.stderr))
+    check(bad in r.stderr, "%s: the message does not name the file: %s" % (kind, r.stderr))
+    for e in expect:
+        check(e in r.stderr, "%s: the message lacks %r: %s" % (kind, e, r.stderr))
+    check("internal error" not in r.stderr, "%s: internal error: %s" % (kind, r.stderr))
+    done()
+
+
+def cmd_export(lavender, bag, work):
+    bag = find_bag(bag)
+    out = os.path.join(work, "export")
+    if os.path.isdir(out):
+        __import__("shutil").rmtree(out)
+    r = run([lavender, "export-bag", bag, "--out", out])
+    check(r.returncode == 0, "export-bag exit %d: %s" % (r.returncode, r.stderr))
+    with rosbag.Bag(bag) as b:
+        frames = b.get_message_count(RGB)
+    for kind in ("rgb", "depth", "mask"):
+        n = len(glob.glob(os.path.join(out, "*_%s.png" % kind)))
+        check(n == frames, "%d %s files, %d frames" % (n, kind, frames))
+    extra = ["--segmenter", "mask"]
+    check(replay_json(lavender, out, extra) == replay_json(lavender, bag, extra), "folder replay != bag replay")
+    done()
+
+
+def main(argv):
+    if len(argv) >= 4 and argv[0] == "record":
+        sets = [argv[i + 1] for i in range(3, len(argv) - 1) if argv[i] == "--set"]
+        return cmd_record(argv[1], argv[2], argv[3], sets)
+    if len(argv) == 5 and argv[0] == "bad":
+        return cmd_bad(*argv[1:])
+    if len(argv) == 4 and argv[0] == "export":
+        return cmd_export(*argv[1:])
+    sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
