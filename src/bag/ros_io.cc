@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -139,7 +140,11 @@ Reader::Reader(const std::string& path) : impl_(std::make_unique<Impl>()) {
   } catch (const rosbag::BagUnindexedException&) {
     throw Unindexed("it has no index (a recording cut short; `rosbag reindex` may mend it)");
   } catch (const std::exception& e) {
-    throw Refused(std::string("not a readable ROS 1 bag (") + e.what() + ")");
+    // A bag's first line is its magic: with it, the rest is damaged or cut short.
+    char magic[9] = {};
+    std::ifstream(path, std::ios::binary).read(magic, sizeof magic);
+    const bool bag_header = std::string(magic, sizeof magic) == "#ROSBAG V";
+    throw Refused(std::string(bag_header ? "a truncated or damaged bag (" : "not a ROS 1 bag (") + e.what() + ")");
   }
 }
 

@@ -16,7 +16,7 @@ set_tests_properties(bag_record_smoke bag_record_short PROPERTIES TIMEOUT 600 EN
 set_tests_properties(bag_record_short PROPERTIES FIXTURES_SETUP bag_short)
 
 # Bad bags exit 2, naming the file and the topic or the reason.
-foreach(kind missing-topic wrong-encoding truncated not-a-bag no-pairs)
+foreach(kind missing-topic wrong-encoding truncated damaged not-a-bag no-pairs)
   add_test(NAME bag_bad_${kind}
            COMMAND ${bag_check} bad ${kind} $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/short
                    ${CMAKE_CURRENT_BINARY_DIR}/bad)
@@ -28,3 +28,9 @@ add_test(NAME bag_export
          COMMAND ${bag_check} export $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/short
                  ${CMAKE_CURRENT_BINARY_DIR}/export)
 set_tests_properties(bag_export PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bag_short)
+
+# A run killed while its bag is being written leaves no run.bag.
+add_test(NAME bag_killed_run
+         COMMAND ${bag_check} killed $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/killed)
+set_tests_properties(bag_killed_run PROPERTIES TIMEOUT 180 ENVIRONMENT ${bag_env})

@@ -15,6 +15,9 @@ modules those are).
       the file and the topic or the reason.
   bag_check.py export LAVENDER BAG WORK
       export-bag, then the folder replay equals the bag replay.
+  bag_check.py killed LAVENDER SCENARIO OUT
+      kills `lavender run --bag` (its whole process group) while the bag
+      is being written: no run.bag is left, only run.bag.part.
 """
 import glob
 import json
@@ -202,10 +205,17 @@ def cmd_bad(kind, lavender, bag, work):
     elif kind == "truncated":
         data = open(bag, "rb").read()
         open(bad, "wb").write(data[: len(data) // 2])
-        expect = ["bag"]
+        expect = ["a truncated or damaged bag"]
+    elif kind == "damaged":
+        # 100 kB of a fixed pattern over the file's second third.
+        data = bytearray(open(bag, "rb").read())
+        start = len(data) // 3
+        data[start:start + 100000] = bytes(range(256)) * 390 + bytes(160)
+        open(bad, "wb").write(data)
+        expect = []  # rosbag's reason varies with where the damage lands
     elif kind == "not-a-bag":
         open(bad, "w").write("this is not a bag\n" * 50)
-        expect = ["not a readable ROS 1 bag"]
+        expect = ["not a ROS 1 bag"]
     elif kind == "no-pairs":
         # Depth 1000 s later: no colour frame has a partner.
         def shift(topic, msg):
@@ -242,6 +252,29 @@ def cmd_export(lavender, bag, work):
     done()
 
 
+def cmd_killed(lavender, scenario, out):
+    import shutil
+    import signal
+    import time
+    if os.path.isdir(out):
+        shutil.rmtree(out)
+    p = subprocess.Popen([lavender, "run", scenario, "--bag", "--out", out, "--set", "monitors.time_limit_s=60"],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    part, deadline = None, time.time() + 120
+    while time.time() < deadline and p.poll() is None:
+        found = glob.glob(os.path.join(out, "**", "run.bag.part"), recursive=True)
+        if found and os.path.getsize(found[0]) > 2_000_000:
+            part = found[0]
+            break
+        time.sleep(0.02)
+    os.killpg(p.pid, signal.SIGKILL)
+    p.wait()
+    check(part is not None, "run.bag.part never grew past 2 MB before the run ended")
+    check(not glob.glob(os.path.join(out, "**", "run.bag"), recursive=True), "a killed run left a run.bag")
+    check(not glob.glob(os.path.join(out, "**", "result.json"), recursive=True), "a killed run left a result.json")
+    done()
+
+
 def main(argv):
     if len(argv) >= 4 and argv[0] == "record":
         sets = [argv[i + 1] for i in range(3, len(argv) - 1) if argv[i] == "--set"]
@@ -250,6 +283,8 @@ def main(argv):
         return cmd_bad(*argv[1:])
     if len(argv) == 4 and argv[0] == "export":
         return cmd_export(*argv[1:])
+    if len(argv) == 4 and argv[0] == "killed":
+        return cmd_killed(*argv[1:])
     sys.exit(__doc__)
 
 
