@@ -34,3 +34,9 @@ add_test(NAME bag_killed_run
          COMMAND ${bag_check} killed $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/killed)
 set_tests_properties(bag_killed_run PROPERTIES TIMEOUT 180 ENVIRONMENT ${bag_env})
+
+# The same run gives the same bag, byte for byte, whatever worker runs it.
+add_test(NAME bag_deterministic
+         COMMAND ${bag_check} twice $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/twice)
+set_tests_properties(bag_deterministic PROPERTIES TIMEOUT 300 ENVIRONMENT ${bag_env})

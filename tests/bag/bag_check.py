@@ -15,6 +15,9 @@ modules those are).
       the file and the topic or the reason.
   bag_check.py export LAVENDER BAG WORK
       export-bag, then the folder replay equals the bag replay.
+  bag_check.py twice LAVENDER SCENARIO OUT
+      records the scenario twice, with -j 1 and -j 2: the bags are the
+      same bytes (they depend on the run alone).
   bag_check.py killed LAVENDER SCENARIO OUT
       kills `lavender run --bag` (its whole process group) while the bag
       is being written: no run.bag is left, only run.bag.part.
@@ -252,6 +255,19 @@ def cmd_export(lavender, bag, work):
     done()
 
 
+def cmd_twice(lavender, scenario, out):
+    bags = []
+    for jobs in ("1", "2"):
+        folder = os.path.join(out, "j" + jobs)
+        r = run([lavender, "run", scenario, "--bag", "-j", jobs, "--out", folder, "--set", "monitors.time_limit_s=1.5"])
+        check(r.returncode == 0, "run -j %s exited %d: %s" % (jobs, r.returncode, r.stderr))
+        found = sorted(glob.glob(os.path.join(folder, "**", "run.bag"), recursive=True))
+        check(len(found) == 1, "%d bags under %s" % (len(found), folder))
+        bags.append(open(found[0], "rb").read() if found else b"")
+    check(bags[0] == bags[1] and bags[0], "the two recordings differ")
+    done()
+
+
 def cmd_killed(lavender, scenario, out):
     import shutil
     import signal
@@ -283,6 +299,8 @@ def main(argv):
         return cmd_bad(*argv[1:])
     if len(argv) == 4 and argv[0] == "export":
         return cmd_export(*argv[1:])
+    if len(argv) == 4 and argv[0] == "twice":
+        return cmd_twice(*argv[1:])
     if len(argv) == 4 and argv[0] == "killed":
         return cmd_killed(*argv[1:])
     sys.exit(__doc__)
