@@ -18,13 +18,12 @@ namespace fs = std::filesystem;
 
 constexpr int kTopWidth = 220;  // px of the top view beside the decision
 constexpr int kMargin = 10;
-const cv::Scalar kBackground(30, 30, 30);
-const cv::Scalar kSoil(60, 75, 95);
-const cv::Scalar kCanopy(90, 160, 90);
-const cv::Scalar kCore(30, 55, 95);
-const cv::Scalar kCenterline(255, 180, 0);
-const cv::Scalar kPath(0, 200, 255);
-const cv::Scalar kRobot(255, 255, 255);
+// BGR, the top view's (field/top_view.h) darker cousins.
+struct Colours {
+  cv::Scalar background{30, 30, 30}, soil{60, 75, 95}, canopy{90, 160, 90}, core{30, 55, 95};
+  cv::Scalar centerline{255, 180, 0}, path{0, 200, 255}, robot{255, 255, 255};
+};
+const Colours kColour;
 
 int even(int n) { return n + (n & 1); }
 
@@ -41,17 +40,17 @@ class TopView {
     x0 -= pad_x, x1 += pad_x, y0 -= pad_y, y1 += pad_y;
     ppm_ = std::min((height - 2.0 * kMargin) / (x1 - x0), (kTopWidth - 2.0 * kMargin) / (y1 - y0));
     x_top_ = x1, y_left_ = y1;
-    base_ = cv::Mat(height, kTopWidth, CV_8UC3, kBackground);
-    cv::rectangle(base_, px({x1, y1}), px({x0, y0}), kSoil, cv::FILLED);
+    base_ = cv::Mat(height, kTopWidth, CV_8UC3, kColour.background);
+    cv::rectangle(base_, px({x1, y1}), px({x0, y0}), kColour.soil, cv::FILLED);
     for (const field::Instance& p : f.plants) {
       if (p.position.x() < x0 || p.position.x() > x1 || p.position.y() < y0 || p.position.y() > y1) continue;
       const cv::Point c = px(p.position.head<2>());
-      cv::circle(base_, c, std::max(1, static_cast<int>(p.canopy_radius_m * ppm_)), kCanopy, cv::FILLED, cv::LINE_AA);
-      cv::circle(base_, c, std::max(1, static_cast<int>(p.core_radius_m * ppm_)), kCore, cv::FILLED, cv::LINE_AA);
+      cv::circle(base_, c, std::max(1, static_cast<int>(p.canopy_radius_m * ppm_)), kColour.canopy, cv::FILLED, cv::LINE_AA);
+      cv::circle(base_, c, std::max(1, static_cast<int>(p.core_radius_m * ppm_)), kColour.core, cv::FILLED, cv::LINE_AA);
     }
     std::vector<cv::Point> centre;
     for (const auto& p : line.points()) centre.push_back(px(p));
-    cv::polylines(base_, centre, false, kCenterline, 1, cv::LINE_AA);
+    cv::polylines(base_, centre, false, kColour.centerline, 1, cv::LINE_AA);
   }
 
   cv::Point px(const Eigen::Vector2d& p) const {
@@ -62,11 +61,11 @@ class TopView {
   // The field with the path so far and the robot at its end.
   cv::Mat draw(const std::vector<cv::Point>& path, const geometry::Pose2& pose) const {
     cv::Mat out = base_.clone();
-    if (path.size() > 1) cv::polylines(out, path, false, kPath, 2, cv::LINE_AA);
+    if (path.size() > 1) cv::polylines(out, path, false, kColour.path, 2, cv::LINE_AA);
     const cv::Point at = px({pose.x, pose.y});
     const cv::Point ahead = px({pose.x + 0.4 * std::cos(pose.yaw), pose.y + 0.4 * std::sin(pose.yaw)});
-    cv::circle(out, at, 4, kRobot, cv::FILLED, cv::LINE_AA);
-    cv::line(out, at, ahead, kRobot, 2, cv::LINE_AA);
+    cv::circle(out, at, 4, kColour.robot, cv::FILLED, cv::LINE_AA);
+    cv::line(out, at, ahead, kColour.robot, 2, cv::LINE_AA);
     return out;
   }
 
@@ -110,7 +109,7 @@ class VideoRecorder final : public sim::RunRecorder {
     cv::Mat rgb;
     cv::resize(run.frame.rgb, rgb, run.mask.size(), 0, 0, cv::INTER_AREA);
     const cv::Mat decision = replay::draw_decision(rgb, run.mask, run.decision, run.params.controller);
-    cv::Mat frame(size_, CV_8UC3, kBackground);
+    cv::Mat frame(size_, CV_8UC3, kColour.background);
     decision.copyTo(frame(cv::Rect(0, 0, decision.cols, decision.rows)));
     const cv::Mat top = top_->draw(path_, run.physics->robot_state().pose);
     top.copyTo(frame(cv::Rect(decision.cols, 0, top.cols, top.rows)));

@@ -14,14 +14,12 @@ namespace lavender {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_lavender;
-using testing::ScratchDir;
-
-const std::string kSmoke = std::string(LAVENDER_SOURCE_DIR) + "/scenarios/smoke.yaml";
 
 TEST(Video, ASmokeRunHasOneFramePerCameraFrame) {
-  ScratchDir dir("video_smoke");
-  const auto r = run_lavender("run " + kSmoke + " --video --set monitors.time_limit_s=2 --out " + (dir / "out").string());
+  testing::ScratchDir dir("video_smoke");
+  const std::string smoke = std::string(LAVENDER_SOURCE_DIR) + "/scenarios/smoke.yaml";
+  const auto r = testing::run_lavender("run " + smoke + " --video --set monitors.time_limit_s=2 --out " +
+                                       (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const fs::path run = dir / "out" / "run_00_seed_1";
   ASSERT_TRUE(fs::exists(run / "run.mp4"));
