@@ -74,7 +74,6 @@ class BagRecorder final : public sim::RunRecorder {
     bag_->tf(topics_.tf_static, 0,
              {{frame::kBase, frame::kCamera, render::base_from_camera(run.params.camera.mount)},
               {frame::kCamera, frame::kOptical, camera_from_optical()}});
-    odom_from_world_ = run.physics->robot_state().world_from_base.inverse();
   }
 
   void after(sim::Stage stage, const sim::World&, const sim::RunState& run) override {
@@ -114,9 +113,13 @@ class BagRecorder final : public sim::RunRecorder {
     const physics::RobotState& s = run.physics->robot_state();
     bag_->odometry(topics_.ground_truth, t, {frame::kWorld, frame::kBase, s.world_from_base}, s.velocity_in_base,
                    s.angular_velocity_in_base);
-    // Until wheel odometry lands: odom is the true pose relative to the start.
-    const ros_io::Transform odom{frame::kOdom, frame::kBase, odom_from_world_ * s.world_from_base};
-    bag_->odometry(topics_.odom, t, odom, s.velocity_in_base, s.angular_velocity_in_base);
+    // Wheel odometry (sim/odometry.h): planar, from the start pose, drifting.
+    const sim::Odometry& o = run.odometry.state();
+    Eigen::Isometry3d odom_from_base = Eigen::Isometry3d::Identity();
+    odom_from_base.translate(Eigen::Vector3d(o.pose.x, o.pose.y, 0.0));
+    odom_from_base.rotate(Eigen::AngleAxisd(o.pose.yaw, Eigen::Vector3d::UnitZ()));
+    const ros_io::Transform odom{frame::kOdom, frame::kBase, odom_from_base};
+    bag_->odometry(topics_.odom, t, odom, {o.v_mps, 0, 0}, {0, 0, o.omega_radps});
     bag_->tf(topics_.tf, t, {odom});
   }
 
@@ -124,7 +127,6 @@ class BagRecorder final : public sim::RunRecorder {
   const Topics topics_;
   std::unique_ptr<ros_io::Writer> bag_;
   std::int64_t every_ = 1;
-  Eigen::Isometry3d odom_from_world_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace

@@ -76,7 +76,7 @@ def replay_json(lavender, source, extra):
     return [json.loads(line) for line in r.stdout.splitlines()]
 
 
-def check_bag(bag_file, result):
+def check_bag(bag_file, result, events):
     frames = result["timing"]["frames"]
     camera = result["config_used"]["camera"]
     every = result["config_used"]["loop"]["trajectory_every_ticks"]
@@ -143,6 +143,18 @@ def check_bag(bag_file, result):
     check(len(odom) == len(truth) and odom[0].header.frame_id == "odom" and truth[0].header.frame_id == "world",
           "odometry frames")
     check(abs(odom[0].pose.pose.position.x) < 0.05, "odom starts at the start pose: %s" % odom[0].pose.pose.position)
+    # Wheel odometry drifts: at the end it is near the true pose seen from
+    # the start pose, but not on it.
+    start = next(e for e in events if e["type"] == "start")
+    p = truth[-1].pose.pose.position
+    c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
+    dx, dy = p.x - start["x"], p.y - start["y"]
+    true_in_odom = (c * dx + s * dy, -s * dx + c * dy)
+    o = odom[-1].pose.pose.position
+    drift = math.hypot(o.x - true_in_odom[0], o.y - true_in_odom[1])
+    check(1e-6 < drift < 0.5, "odometry drift at the end %.6f m (odom %s, truth from the start %s)" %
+          (drift, (o.x, o.y), true_in_odom))
+    print("odometry drift at the end: %.4f m over %.2f m" % (drift, math.hypot(*true_in_odom)))
     dt = (odom[1].header.stamp - odom[0].header.stamp).to_sec()
     check(abs(dt - every / result["config_used"]["physics"]["rate_hz"]) < 1e-6, "odometry period %s" % dt)
 
@@ -162,7 +174,9 @@ def cmd_record(lavender, scenario, out, sets):
     for bag_file in bags:
         with open(os.path.join(os.path.dirname(bag_file), "result.json")) as f:
             result = json.load(f)
-        commands = check_bag(bag_file, result)
+        with open(os.path.join(os.path.dirname(bag_file), "events.jsonl")) as f:
+            events = [json.loads(line) for line in f]
+        commands = check_bag(bag_file, result, events)
         replayed = replay_json(lavender, bag_file, ["--segmenter", "mask", "--mask-topic", MASK])
         check(len(replayed) == len(commands), "replay: %d frames, bag: %d commands" % (len(replayed), len(commands)))
         differ = [i for i, (j, c) in enumerate(zip(replayed, commands)) if (j["v"], j["omega"]) != c]
