@@ -23,6 +23,12 @@ foreach(kind missing-topic wrong-encoding truncated damaged not-a-bag no-pairs)
   set_tests_properties(bag_bad_${kind} PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bag_short)
 endforeach()
 
+# A real camera's bag: depth 10 ms after colour, colour as bgr8.
+add_test(NAME bag_replay_variants
+         COMMAND ${bag_check} variants $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/short
+                 ${CMAKE_CURRENT_BINARY_DIR}/variants)
+set_tests_properties(bag_replay_variants PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bag_short)
+
 # export-bag writes a replay folder that replays as the bag does.
 add_test(NAME bag_export
          COMMAND ${bag_check} export $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/short

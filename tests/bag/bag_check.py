@@ -15,6 +15,10 @@ modules those are).
       the file and the topic or the reason.
   bag_check.py export LAVENDER BAG WORK
       export-bag, then the folder replay equals the bag replay.
+  bag_check.py variants LAVENDER BAG WORK
+      a real camera's bag: depth and mask stamped 10 ms after colour (within
+      half a frame period) and colour as bgr8; replay gives what the
+      original gives, with the recorded masks and with the colour segmenter.
   bag_check.py twice LAVENDER SCENARIO OUT
       records the scenario twice, with -j 1 and -j 2: the bags are the
       same bytes (they depend on the run alone).
@@ -269,6 +273,28 @@ def cmd_export(lavender, bag, work):
     done()
 
 
+def cmd_variants(lavender, bag, work):
+    import genpy
+    bag = find_bag(bag)
+    os.makedirs(work, exist_ok=True)
+    variant = os.path.join(work, "variant.bag")
+
+    def change(topic, msg):
+        if topic in (DEPTH, MASK):
+            msg.header.stamp = msg.header.stamp + genpy.Duration(0, 10_000_000)
+        if topic == RGB:
+            px = bytearray(msg.data)
+            px[0::3], px[2::3] = px[2::3], px[0::3]
+            msg.data, msg.encoding = bytes(px), "bgr8"
+        return msg
+
+    copy_bag(bag, variant, change=change)
+    for extra in (["--segmenter", "mask"], ["--segmenter", "colour"]):
+        check(replay_json(lavender, variant, extra) == replay_json(lavender, bag, extra),
+              "replay %s of the variant differs" % extra)
+    done()
+
+
 def cmd_twice(lavender, scenario, out):
     bags = []
     for jobs in ("1", "2"):
@@ -313,6 +339,8 @@ def main(argv):
         return cmd_bad(*argv[1:])
     if len(argv) == 4 and argv[0] == "export":
         return cmd_export(*argv[1:])
+    if len(argv) == 4 and argv[0] == "variants":
+        return cmd_variants(*argv[1:])
     if len(argv) == 4 and argv[0] == "twice":
         return cmd_twice(*argv[1:])
     if len(argv) == 4 and argv[0] == "killed":

@@ -7,7 +7,8 @@
 // segmenter's mask (after perceive) and /cmd_vel (after decide, what the
 // controller commanded when it did; the wheels follow it loop.latency_s
 // later). Every loop.trajectory_every_ticks physics ticks (the rows of
-// trajectory.csv): /odom, /ground_truth/odom and /tf. /tf_static once at
+// trajectory.csv): /odom and /tf from the wheel odometry (sim/odometry.h),
+// /ground_truth/odom from the physics. /tf_static once at
 // the start. The file is run.bag.part until the run ends, then renamed: a
 // killed run leaves no run.bag.
 #pragma once
