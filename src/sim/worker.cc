@@ -134,11 +134,9 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
     Stopwatch t(setup.view_s);
     view = std::make_unique<render::View>(*cached.scene);
   }
-  Recorders recorders;
-  if (make_recorders_) {
-    fs::create_directories(run_dir);
-    recorders = make_recorders_(plan, run_dir);
-  }
+  Recorders recorders = make_recorders_ ? make_recorders_(plan, run_dir) : Recorders{};
+  // Recorders open their files in begin(), into the run's folder.
+  if (!recorders.empty()) fs::create_directories(run_dir);
   Finished done{recorders.empty() ? simulate(*cached.world, plan, *view, seg, progress)
                                   : simulate_recorded(*cached.world, plan, *view, seg, recorders, progress),
                 {}};

@@ -34,7 +34,7 @@ class RunRecorder {
 using Recorders = std::vector<std::unique_ptr<RunRecorder>>;
 
 // The recorders one run asks for (none when it records nothing), writing
-// into run_dir (it exists when the factory is called).
+// into run_dir (made before their begin()).
 using RecorderFactory = std::function<Recorders(const RunPlan& plan, const std::filesystem::path& run_dir)>;
 
 // simulate() with every stage followed by the recorders' after(): the same
