@@ -7,6 +7,7 @@
 #include "lavender/perception/label_segmenters.h"
 #include "lavender/sim/plan.h"
 #include "lavender/render/renderer.h"
+#include "lavender/sim/recorder.h"
 #include "lavender/sim/run.h"
 
 namespace lavender::sim {
@@ -100,6 +101,41 @@ TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
   EXPECT_EQ(decisions, 15);
   ASSERT_EQ(run.verdict->check, Check::kTimeLimit);
   expect_same_run(finish(std::move(run)), whole);
+}
+
+// A recorder that counts what it hears and asks for colour, as the bag and
+// video recorders do.
+class CountingRecorder final : public RunRecorder {
+ public:
+  void begin(const World&, RunState& run) override {
+    ++begun;
+    run.outputs = render::RenderOutputs::kAll;
+  }
+  void after(Stage stage, const World&, const RunState& run) override {
+    EXPECT_EQ(stage, expected) << "tick " << run.tick;
+    expected = stage == Stage::kMonitor ? Stage::kSense : static_cast<Stage>(static_cast<int>(stage) + 1);
+    if (stage == Stage::kSense && run.camera_tick) {
+      EXPECT_FALSE(run.frame.rgb.empty());
+      ++frames;
+    }
+  }
+  void end(const RunResult& r) override { ended_with = r.trajectory.size(); }
+  int begun = 0, frames = 0;
+  std::size_t ended_with = 0;
+  Stage expected = Stage::kSense;
+};
+
+TEST(Stages, ARecordedRunIsThePlainRunWithColour) {
+  Fixture& f = fixture();
+  const RunResult plain = simulate(*f.world, f.plan, f.view, *f.segmenter);
+  Recorders recorders;
+  recorders.push_back(std::make_unique<CountingRecorder>());
+  const auto& counted = static_cast<const CountingRecorder&>(*recorders.front());
+  const RunResult recorded = simulate_recorded(*f.world, f.plan, f.view, *f.segmenter, recorders);
+  EXPECT_EQ(counted.begun, 1);
+  EXPECT_EQ(counted.frames, 15);  // the oracle's run renders no colour unless a recorder asks
+  EXPECT_EQ(counted.ended_with, 240u);
+  expect_same_run(recorded, plain);
 }
 
 TEST(Stages, AStageOutOfOrderThrows) {
