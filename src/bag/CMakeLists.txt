@@ -8,6 +8,8 @@
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
+# ament would also add an `uninstall` target for this project: not ours.
+set(AMENT_CMAKE_UNINSTALL_TARGET OFF)
 find_package(rosbag_storage REQUIRED)
 find_package(pluginlib REQUIRED)
 # rosbag_storage's link line lacks these three: "DSO missing from command line".
