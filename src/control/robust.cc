@@ -51,26 +51,41 @@ struct Fit {
   double slope = 0;
 };
 
-// Least squares y = c + slope * (x - x0) over the samples whose `keep` is set.
+// The median of `values` (not empty), reordering them.
+double median(std::vector<double>& values) {
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+// A Theil-Sen line y = c + slope * (x - x0) through the samples whose `keep`
+// is set: the median of the slopes between samples of different bins, then
+// the median offset. Up to about three in ten samples may be wrong (a hole's
+// bins, whose edges lie on the far side of the neighbouring plants) without
+// turning it, where least squares follows them.
 std::optional<Fit> fit_line(const std::vector<EdgeSample>& samples, const std::vector<bool>& keep, double x0,
                             const RobustParams& p) {
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::vector<const EdgeSample*> in;
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     if (!keep[k]) continue;
-    const double x = samples[k].x - x0, y = samples[k].y;
-    x_min = std::min(x_min, x);
-    x_max = std::max(x_max, x);
-    n += 1;
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
+    in.push_back(&samples[k]);
+    x_min = std::min(x_min, samples[k].x);
+    x_max = std::max(x_max, samples[k].x);
   }
-  if (n < p.min_bins || x_max - x_min < p.min_span_m) return std::nullopt;
-  const double det = n * sxx - sx * sx;
-  const double slope = (n * sxy - sx * sy) / det;
-  return Fit{(sy - slope * sx) / n, slope};
+  if (static_cast<int>(in.size()) < p.min_bins || x_max - x_min < p.min_span_m) return std::nullopt;
+  std::vector<double> slopes;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    for (std::size_t j = i + 1; j < in.size(); ++j) {
+      const double dx = in[j]->x - in[i]->x;
+      if (std::abs(dx) >= 0.5 * p.bin_m) slopes.push_back((in[j]->y - in[i]->y) / dx);
+    }
+  }
+  if (slopes.empty()) return std::nullopt;
+  const double slope = median(slopes);
+  std::vector<double> offsets;
+  for (const EdgeSample* e : in) offsets.push_back(e->y - slope * (e->x - x0));
+  return Fit{median(offsets), slope};
 }
 
 // A side's line: a first fit, then again without the samples farther than

@@ -65,8 +65,10 @@ struct RobustParams {
   double width_smoothing = 0.2;
   // The row ends once no side has been fitted over this much travel: longer
   // than the view's blind stretch (the last plants leave the view about
-  // 1.1 m before the base reaches them) and than a two-plant hole on both sides.
-  double end_confirm_m = 1.0;
+  // 1.1 m before the base reaches them) and than a two-plant hole in both
+  // rows at once (about 1.35 m: with 1.0, paper_real_like run 6 ended 8.6 m
+  // early there, with the network and with the exact labels alike).
+  double end_confirm_m = 1.5;
   // Multiplies the pure-pursuit yaw rate: the skid-steer achieves about half
   // a commanded turn, and a start 0.1 m off the centre should be corrected
   // within about 2 m of row, not 5 (the start's share of the RMSE).
