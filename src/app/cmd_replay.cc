@@ -1,6 +1,7 @@
 // lavender replay DIR|BAG: segmentation and the controller on recorded
 // frames (a folder, or a ROS bag's image topics), one JSON object per frame
 // on standard output; lavender export-bag BAG: a bag's frames as a folder.
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -12,12 +13,13 @@
 #include "lavender/bag/reader.h"
 #include "lavender/common/error.h"
 #include "lavender/config/visit.h"
-#include "lavender/control/controller.h"
+#include "lavender/control/row_follower.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/perception/params.h"
 #include "lavender/replay/overlay.h"
 #include "lavender/replay/recording.h"
+#include "lavender/sim/run.h"
 #include "segmenters.h"
 
 namespace lavender::app {
@@ -26,10 +28,17 @@ namespace {
 struct ReplayConfig {
   control::ControllerParams controller;
   perception::PerceptionParams perception;
+  // The recording camera's calibration (controller.mode: robust reads it).
+  render::CameraParams camera;
+  // Frames are this far apart: recordings carry no wheel odometry, so the
+  // robust follower takes the robot to have moved as it commanded.
+  double frame_rate_hz = 15.0;
   template <class V>
   void visit(V& v) {
     v("controller", controller);
     v("perception", perception);
+    v("camera", camera);
+    v("frame_rate_hz", frame_rate_hz, config::positive());
   }
 };
 
@@ -41,6 +50,11 @@ nlohmann::json frame_json(long long index, const control::Decision& d) {
   j["d"] = d.d_px ? nlohmann::json(*d.d_px) : nlohmann::json();
   j["v"] = d.command.v;
   j["omega"] = d.command.omega;
+  if (d.row) {
+    j["row"] = {{"lateral_m", d.row->lateral_m},     {"heading_rad", d.row->heading_rad},
+                {"half_width_m", d.row->half_width_m}, {"left_seen", d.row->left_seen},
+                {"right_seen", d.row->right_seen},   {"unseen_m", d.row->unseen_m}};
+  }
   return j;
 }
 
@@ -107,7 +121,7 @@ Frames bag_frames(const std::filesystem::path& file, const bag::Topics& topics, 
 }  // namespace
 
 int cmd_replay(const Argv& argv) {
-  ArgParser parser("replay", "Runs segmentation and the histogram controller on a folder of recorded\n"
+  ArgParser parser("replay", "Runs segmentation and the row follower (controller.mode) on a folder of recorded\n"
                             "frames (NNNNNN_rgb.png, NNNNNN_depth.png in 16-bit mm, NNNNNN_mask.png)\n"
                             "in index order, or on a ROS bag's colour and depth images paired by stamp,\n"
                             "printing one JSON object per frame.");
@@ -142,13 +156,18 @@ int cmd_replay(const Argv& argv) {
   const Frames frames = bag_input ? bag_frames(input, topics_of(*args), needs, w, h) : folder_frames(input, needs, w, h);
 
   auto segmenter = make_segmenter(cfg.perception);
-  control::RowController controller(cfg.controller);
+  control::RowFollower controller(cfg.controller, sim::controller_camera(cfg.camera, w, h));
+  geometry::Pose2 moved;  // as commanded: what the robust follower takes for odometry
   const auto overlay_dir = args->value("--overlay");
   if (overlay_dir) io::create_output_folder(*overlay_dir, "--overlay " + *overlay_dir);
   for (std::size_t i = 0; i < frames.index.size(); ++i) {
     const perception::Frame frame = frames.load(i);
     const cv::Mat mask = segmenter->segment(frame);
-    const control::Decision decision = controller.step(mask, frame.depth_m);
+    const control::Decision decision = controller.step(mask, frame.depth_m, moved);
+    const double dt = 1.0 / cfg.frame_rate_hz;
+    moved.x += decision.command.v * dt * std::cos(moved.yaw + 0.5 * decision.command.omega * dt);
+    moved.y += decision.command.v * dt * std::sin(moved.yaw + 0.5 * decision.command.omega * dt);
+    moved.yaw = geometry::wrap_angle(moved.yaw + decision.command.omega * dt);
     std::cout << frame_json(frames.index[i], decision).dump() << "\n";
     if (overlay_dir) {
       char name[32];

@@ -198,17 +198,19 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   if (width_known_) {
     const double predicted[2] = {line_.y_at_reference_m + half_width_m_, line_.y_at_reference_m - half_width_m_};
     for (int s : {kLeft, kRight}) {
-      if (side[s] && (std::abs(side[s]->y_at_reference - predicted[s]) > p.gate_m ||
-                      std::abs(side[s]->slope - line_.slope) > p.gate_slope)) {
-        side[s].reset();
-      }
+      if (!side[s]) continue;
+      // Outward only: an edge nearer the centre is plants or a weed nearer.
+      const double outward = s == kLeft ? side[s]->y_at_reference - predicted[s] : predicted[s] - side[s]->y_at_reference;
+      if (outward > p.gate_m || std::abs(side[s]->slope - line_.slope) > p.gate_slope) side[s].reset();
     }
   }
 
   // 3. Both sides: the centre between them, unless they disagree in
   // direction (one is a fit to the wrong plants: the one turned most from the
-  // last line is dropped) or their width jumped (a hole on one side, the next
-  // row seen through it, a weed: the side that moved most is dropped).
+  // last line is dropped) or they are suddenly wider apart (a hole on one
+  // side, the next row seen through it: the side that moved most is
+  // dropped). Narrower is followed: the plants or a weed stand nearer, and
+  // the free corridor's centre keeps the robot off them.
   if (side[kLeft] && side[kRight] && std::abs(side[kLeft]->slope - side[kRight]->slope) > 2 * p.gate_slope) {
     const bool left_worse = std::abs(side[kLeft]->slope - line_.slope) > std::abs(side[kRight]->slope - line_.slope);
     side[left_worse ? kLeft : kRight].reset();
@@ -218,7 +220,7 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
     if (!width_known_) {
       half_width_m_ = width;
       width_known_ = true;
-    } else if (std::abs(width - half_width_m_) > p.width_jump_m) {
+    } else if (width - half_width_m_ > p.width_jump_m) {
       const double left_moved = std::abs(side[kLeft]->y_at_reference - (line_.y_at_reference_m + half_width_m_));
       const double right_moved = std::abs(side[kRight]->y_at_reference - (line_.y_at_reference_m - half_width_m_));
       side[left_moved > right_moved ? kLeft : kRight].reset();

@@ -1,6 +1,7 @@
 #include "lavender/replay/overlay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <opencv2/imgproc.hpp>
@@ -62,7 +63,11 @@ cv::Mat draw_decision(const cv::Mat& background, const cv::Mat& mask, const cont
   // Histogram: one bar per column, scaled to the tallest (at least h / 4 so
   // that a nearly empty histogram does not look full).
   const int top = h * kScale;
-  const int peak = std::max(h / 4, *std::max_element(decision.histogram.begin(), decision.histogram.end()));
+  // (The robust follower makes no histogram: the band stays empty.)
+  const int tallest = decision.histogram.empty()
+                          ? 0
+                          : *std::max_element(decision.histogram.begin(), decision.histogram.end());
+  const int peak = std::max(h / 4, tallest);
   for (int j = 0; j < w && j < static_cast<int>(decision.histogram.size()); ++j) {
     const int bar = decision.histogram[j] * (kHistogramHeight - 10) / std::max(peak, 1);
     cv::rectangle(out, {j * kScale, top + kHistogramHeight - bar}, {(j + 1) * kScale - 1, top + kHistogramHeight - 1},
@@ -78,6 +83,11 @@ cv::Mat draw_decision(const cv::Mat& background, const cv::Mat& mask, const cont
   if (decision.cluster) {
     std::snprintf(line1, sizeof line1, "gap [%d, %d]  d = %+.1f px%s", decision.cluster->first,
                   decision.cluster->last, *decision.d_px, decision.end_of_row ? "  END OF ROW" : "");
+  } else if (decision.row) {
+    const control::RowEstimate& r = *decision.row;
+    std::snprintf(line1, sizeof line1, "row %+.3f m  heading %+.1f deg  sides %s%s  unseen %.2f m%s", r.lateral_m,
+                  r.heading_rad * 180 / M_PI, r.left_seen ? "L" : "-", r.right_seen ? "R" : "-", r.unseen_m,
+                  decision.end_of_row ? "  END OF ROW" : "");
   } else {
     std::snprintf(line1, sizeof line1, "no gap");
   }

@@ -71,13 +71,13 @@ const char* stage_name(Stage stage) {
   return "?";
 }
 
-control::CameraGeometry controller_camera(const ScenarioParams& params) {
+control::CameraGeometry controller_camera(const render::CameraParams& camera, int width, int height) {
   // The controller reads frames resized to the perception size.
-  const render::Intrinsics k = render::intrinsics(params.camera);
-  const double sx = static_cast<double>(params.perception.width) / k.width;
-  const double sy = static_cast<double>(params.perception.height) / k.height;
+  const render::Intrinsics k = render::intrinsics(camera);
+  const double sx = static_cast<double>(width) / k.width;
+  const double sy = static_cast<double>(height) / k.height;
   return {.fx = k.fx * sx, .fy = k.fy * sy, .cx = k.cx * sx, .cy = k.cy * sy,
-          .base_from_camera = render::base_from_camera(params.camera.mount)};
+          .base_from_camera = render::base_from_camera(camera.mount)};
 }
 
 RunState start_run(const World& world, const RunPlan& plan) {
@@ -99,7 +99,7 @@ RunState start_run(const World& world, const RunPlan& plan) {
       .physics = std::make_unique<physics::PhysicsWorld>(
           world.physics_scene ? world.physics_scene : physics::StaticScene::build(world.field), world.robot,
           p.physics, p.robot),
-      .controller = control::RowFollower(p.controller, controller_camera(p)),
+      .controller = control::RowFollower(p.controller, controller_camera(p.camera, p.perception.width, p.perception.height)),
       .camera_rng = rng.stream("camera"),
       .monitors = Monitors(p.monitors, row_length, ticks_of(p.monitors.time_limit_s, p.physics)),
       .commands = LatencyQueue(ticks_of(p.loop.latency_s, p.physics)),

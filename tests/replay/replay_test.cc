@@ -257,6 +257,30 @@ TEST(Replay, ColourSegmenterAndOverlays) {
   EXPECT_TRUE(std::filesystem::exists(dir / "overlay/000001_overlay.png"));
 }
 
+TEST(Replay, RobustModeReportsItsCorridorEstimateAndDrawsIt) {
+  // Rendered frames of a field (lavender dataset's layout feeds replay); the
+  // robust follower reads masks, depth and the camera's calibration.
+  ScratchDir dir("replay_robust");
+  const auto made = run_lavender("dataset --worlds worlds/paper_sim.yaml --frames 4 --frames-per-field 4 --seed 3 --out " +
+                                 (dir / "data").string());
+  ASSERT_EQ(made.status, 0) << made.err;
+  const auto r = run_lavender("replay " + (dir / "data").string() +
+                              " --segmenter mask --set controller.mode=robust --overlay " + (dir / "overlay").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto lines = lines_of(r.out);
+  ASSERT_EQ(lines.size(), 4u);
+  int with_row = 0;
+  for (const auto& l : lines) {
+    EXPECT_TRUE(l["cluster"].is_null());  // the paper's gap is not the robust follower's
+    if (!l.contains("row")) continue;
+    ++with_row;
+    EXPECT_GT(l["row"]["half_width_m"].get<double>(), 0.1);
+    EXPECT_LT(std::abs(l["row"]["lateral_m"].get<double>()), 1.0);
+  }
+  EXPECT_GT(with_row, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "overlay/000003_overlay.png"));
+}
+
 // Bad input: exit status 2 and a message naming the file; nothing on stdout.
 class ReplayBadInput : public ::testing::Test {
  protected:

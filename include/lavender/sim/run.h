@@ -103,8 +103,9 @@ struct RunState {
   bool ended() const { return verdict.has_value(); }
 };
 
-// The camera's calibration at the perception size, for the robust follower.
-control::CameraGeometry controller_camera(const ScenarioParams& params);
+// The camera's calibration at the controller's image size (the perception
+// size), for the robust follower.
+control::CameraGeometry controller_camera(const render::CameraParams& camera, int width, int height);
 
 // Builds the run's physics on the world's static scene, puts the robot at its
 // start pose (plan.params.start, drawn from the run seed) and lets it settle
