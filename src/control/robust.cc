@@ -103,6 +103,44 @@ std::optional<Fit> fit_side(const std::vector<EdgeSample>& samples, const Robust
 
 double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
 
+// Each side's edge line: the crop back-projected into the base frame, its
+// edge per distance bin on either side of `line`, a line through each side's
+// edges (nullopt for a side without enough of them).
+std::array<std::optional<Fit>, 2> fit_sides(const cv::Mat& mask, const cv::Mat& depth_m, const CameraGeometry& camera,
+                                            const CentreLine& line, double reach, const RobustParams& p) {
+  const int bins = std::max(1, static_cast<int>(std::ceil(p.range_m / p.bin_m)));
+  std::array<std::vector<BinEdge>, 2> edge{std::vector<BinEdge>(bins), std::vector<BinEdge>(bins)};
+  const Eigen::Matrix3d R = camera.base_from_camera.linear();
+  const Eigen::Vector3d t = camera.base_from_camera.translation();
+  for (int i = 0; i < mask.rows; i += kPixelStride) {
+    const auto* m = mask.ptr<std::uint8_t>(i);
+    const auto* d = depth_m.ptr<float>(i);
+    const double zc_per_depth = -(i + 0.5 - camera.cy) / camera.fy;
+    for (int j = 0; j < mask.cols; j += kPixelStride) {
+      if (m[j] == 0 || !(d[j] > 0.0f)) continue;
+      const double xc = d[j];
+      const Eigen::Vector3d in_base = R * Eigen::Vector3d(xc, -(j + 0.5 - camera.cx) / camera.fx * xc,
+                                                          zc_per_depth * xc) + t;
+      if (in_base.z() < p.min_height_m || in_base.x() < 0 || in_base.x() >= p.range_m) continue;
+      const double offset = in_base.y() - (line.y_at_reference_m + line.slope * (in_base.x() - kReferenceM));
+      const double inset = std::abs(offset);
+      if (inset > reach) continue;
+      edge[offset > 0 ? kLeft : kRight][static_cast<int>(in_base.x() / p.bin_m)].offer(
+          {in_base.x(), in_base.y(), inset});
+    }
+  }
+  std::array<std::optional<Fit>, 2> side;
+  for (int s : {kLeft, kRight}) {
+    std::vector<EdgeSample> found;
+    for (BinEdge& bin : edge[s]) {
+      if (const auto e = bin.edge(p.edge_quantile, p.edge_min_points)) found.push_back(*e);
+    }
+    side[s] = fit_side(found, p);
+  }
+  return side;
+}
+
+
 }  // namespace
 
 RobustRowController::RobustRowController(const ControllerParams& params, const CameraGeometry& camera)
@@ -156,42 +194,10 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   const RobustParams& p = params_.robust;
   if (odometry) move_by(*odometry);
 
-  // 1. Each side's innermost crop per distance bin, relative to the centre
-  // line carried over from the last frame.
-  const int bins = std::max(1, static_cast<int>(std::ceil(p.range_m / p.bin_m)));
-  std::array<std::vector<BinEdge>, 2> edge{std::vector<BinEdge>(bins), std::vector<BinEdge>(bins)};
-  const Eigen::Matrix3d R = camera_.base_from_camera.linear();
-  const Eigen::Vector3d t = camera_.base_from_camera.translation();
+  // 1-2. Each side's edge line, relative to the centre line carried over
+  // from the last frame.
   const double reach = width_known_ ? half_width_m_ + p.side_margin_m : p.max_half_width_m;
-  const auto range = static_cast<float>(p.range_m + t.x());
-  for (int i = 0; i < mask.rows; i += kPixelStride) {
-    const auto* m = mask.ptr<std::uint8_t>(i);
-    const auto* d = depth_m.ptr<float>(i);
-    const double zc_per_depth = -(i + 0.5 - camera_.cy) / camera_.fy;
-    for (int j = 0; j < mask.cols; j += kPixelStride) {
-      if (m[j] == 0 || !(d[j] > 0.0f) || d[j] > range) continue;
-      const double xc = d[j];
-      const Eigen::Vector3d in_base = R * Eigen::Vector3d(xc, -(j + 0.5 - camera_.cx) / camera_.fx * xc,
-                                                          zc_per_depth * xc) + t;
-      if (in_base.z() < p.min_height_m || in_base.x() < 0 || in_base.x() >= p.range_m) continue;
-      const double centre = line_.y_at_reference_m + line_.slope * (in_base.x() - kReferenceM);
-      const double offset = in_base.y() - centre;
-      const double inset = std::abs(offset);
-      if (inset > reach) continue;
-      edge[offset > 0 ? kLeft : kRight][static_cast<int>(in_base.x() / p.bin_m)].offer(
-          {in_base.x(), in_base.y(), inset});
-    }
-  }
-
-  // 2. A line through each side's edge.
-  std::array<std::optional<Fit>, 2> side;
-  for (int s : {kLeft, kRight}) {
-    std::vector<EdgeSample> found;
-    for (BinEdge& bin : edge[s]) {
-      if (const auto e = bin.edge(p.edge_quantile, p.edge_min_points)) found.push_back(*e);
-    }
-    side[s] = fit_side(found, p);
-  }
+  std::array<std::optional<Fit>, 2> side = fit_sides(mask, depth_m, camera_, line_, reach, p);
 
   // A side far from where the last line put it (a fit to the wrong plants,
   // a row seen through a hole) is no measurement.
@@ -239,8 +245,8 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   }
   if (measured) {
     // The offset where the data is, as measured; the direction, noisier
-    // (a short fit's slope), blended into the last.
-    // From the start's line, straight ahead: the robot starts roughly along the row.
+    // (a short fit's slope), blended into the last one (at the start: straight
+    // ahead, as the robot starts roughly along the row).
     const double slope = line_.slope + p.heading_smoothing * (measured->slope - line_.slope);
     line_ = {measured->y_at_reference_m, slope};
   }
