@@ -7,11 +7,15 @@
 namespace lavender::control {
 namespace {
 
-// The least distance from the footprint circle at (x, y) to any obstacle.
-double clearance_at(double x, double y, const std::vector<Obstacle>& obstacles, double robot_radius_m) {
+// The least distance from the footprint's circles at `pose` to any obstacle.
+double clearance_at(const geometry::Pose2& pose, const std::vector<Obstacle>& obstacles, const DwaParams& p) {
   double least = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : obstacles) {
-    least = std::min(least, std::hypot(o.x - x, o.y - y) - o.radius_m - robot_radius_m);
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  for (const double offset : p.footprint_offsets_m) {
+    const double x = pose.x + offset * c, y = pose.y + offset * s;
+    for (const Obstacle& o : obstacles) {
+      least = std::min(least, std::hypot(o.x - x, o.y - y) - o.radius_m - p.robot_radius_m);
+    }
   }
   return least;
 }
@@ -25,7 +29,7 @@ struct Rollout {
 // A constant (v, omega) arc from `pose`, checked every rollout_dt_s.
 Rollout roll_out(const geometry::Pose2& pose, double v, double omega, const std::vector<Obstacle>& obstacles,
                  const DwaParams& p) {
-  Rollout r{pose, clearance_at(pose.x, pose.y, obstacles, p.robot_radius_m), false};
+  Rollout r{pose, clearance_at(pose, obstacles, p), false};
   // Touching already: nothing is admissible. Inside the margin: arcs that get
   // no nearer than now are, so that the robot can leave it.
   if (r.clearance_m < 0) return r;
@@ -43,7 +47,7 @@ Rollout roll_out(const geometry::Pose2& pose, double v, double omega, const std:
       at.y -= v / omega * (std::cos(yaw1) - std::cos(at.yaw));
       at.yaw = yaw1;
     }
-    r.clearance_m = std::min(r.clearance_m, clearance_at(at.x, at.y, obstacles, p.robot_radius_m));
+    r.clearance_m = std::min(r.clearance_m, clearance_at(at, obstacles, p));
     // Nearer than min_clearance_m within the horizon: not admissible
     // (collision-free over the horizon is also room to stop: at v_max the
     // braking distance v^2 / 2a is well inside v * horizon).
@@ -67,7 +71,7 @@ std::vector<double> samples(double lo, double hi, int count) {
 
 std::optional<DwaCommand> dwa_step(const geometry::Pose2& pose, double v_now, double omega_now,
                                    const geometry::Pose2& goal, const std::vector<Obstacle>& obstacles,
-                                   const DwaParams& p) {
+                                   const DwaParams& p, const geometry::Polyline2* path) {
   // The dynamic window: reachable within one period, inside the limits.
   const double v_lo = std::clamp(v_now - p.accel_max * p.period_s, 0.0, p.v_max);
   const double v_hi = std::clamp(v_now + p.accel_max * p.period_s, 0.0, p.v_max);
@@ -78,11 +82,15 @@ std::optional<DwaCommand> dwa_step(const geometry::Pose2& pose, double v_now, do
   double best_score = -std::numeric_limits<double>::infinity();
   for (const double v : samples(v_lo, v_hi, p.v_samples)) {
     for (const double omega : samples(w_lo, w_hi, p.omega_samples)) {
-      const Rollout r = roll_out(pose, v, omega, obstacles, p);
+      const Rollout r = roll_out(pose, v, p.yaw_response * omega, obstacles, p);
       if (!r.admissible) continue;
       const double bearing = std::atan2(goal.y - r.end.y, goal.x - r.end.x);
       const double distance = std::hypot(goal.x - r.end.x, goal.y - r.end.y);
       const double score = -p.heading_weight * std::abs(geometry::wrap_angle(bearing - r.end.yaw)) -
+                           p.goal_heading_weight * std::abs(geometry::wrap_angle(goal.yaw - r.end.yaw)) -
+                           (path != nullptr && p.path_weight > 0
+                                ? p.path_weight * std::abs(path->project({r.end.x, r.end.y}).lateral)
+                                : 0.0) -
                            p.distance_weight * distance +
                            p.clearance_weight * std::min(r.clearance_m, p.clearance_cap_m) + p.speed_weight * v;
       if (score > best_score) {  // strictly: ties keep the earlier (slower, more clockwise) sample

@@ -63,19 +63,64 @@ double mean_reach(const std::vector<Placed>& row, double side) {
   return sum / static_cast<double>(row.size());
 }
 
+// The rows, the corridors' centerlines and the box the terrain covers.
+struct Layout {
+  std::vector<Row> rows;
+  std::vector<Corridor> corridors;
+  Eigen::AlignedBox2d box;
+};
+
+Layout layout_of(const RowsSpec& rs, const RowFrame& frame) {
+  Layout l;
+  for (int r = 0; r < rs.count; ++r) l.rows.push_back({r, geometry::Polyline2(frame.line(r * rs.pitch_m))});
+  for (int c = 0; c + 1 < rs.count; ++c) {
+    Corridor corridor;
+    corridor.index = c;
+    corridor.right_row = c;
+    corridor.left_row = c + 1;
+    corridor.centerline = geometry::Polyline2(frame.line((c + 0.5) * rs.pitch_m));
+    l.corridors.push_back(std::move(corridor));
+  }
+  // The terrain covers the rows, a pitch beside the outer ones and the headlands.
+  for (const auto& row : l.rows) {
+    for (const auto& p : row.line.points()) l.box.extend(p);
+  }
+  const Eigen::Vector2d pad(rs.headland_m, rs.pitch_m);
+  l.box = Eigen::AlignedBox2d(l.box.min() - pad, l.box.max() + pad);
+  l.box.extend(Eigen::Vector2d(frame.point(-rs.headland_m, -rs.pitch_m)));
+  l.box.extend(Eigen::Vector2d(frame.point(-rs.headland_m, rs.count * rs.pitch_m)));
+  l.box.extend(Eigen::Vector2d(frame.point(rs.length_m + rs.headland_m, -rs.pitch_m)));
+  l.box.extend(Eigen::Vector2d(frame.point(rs.length_m + rs.headland_m, rs.count * rs.pitch_m)));
+  return l;
+}
+
+Field field_header(const WorldSpec& spec, std::uint64_t seed) {
+  Field f;
+  f.seed = seed;
+  f.name = spec.name;
+  f.row_pitch_m = spec.rows.pitch_m;
+  f.row_length_m = spec.rows.length_m;
+  f.headland_m = spec.rows.headland_m;
+  return f;
+}
+
 }  // namespace
+
+Field generate_layout(const WorldSpec& spec) {
+  Layout l = layout_of(spec.rows, RowFrame(spec.rows));
+  Field f = field_header(spec, 0);
+  f.rows = std::move(l.rows);
+  f.corridors = std::move(l.corridors);
+  f.terrain = detail::terrain_grid(spec.terrain, l.box);
+  return f;
+}
 
 Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatalog& catalog) {
   const RowsSpec& rs = spec.rows;
   const RowFrame frame(rs);
   const Rng root(seed);
 
-  Field f;
-  f.seed = seed;
-  f.name = spec.name;
-  f.row_pitch_m = rs.pitch_m;
-  f.row_length_m = rs.length_m;
-  f.headland_m = rs.headland_m;
+  Field f = field_header(spec, seed);
   f.models = catalog.models;
 
   const std::vector<int> lavender = models_of(catalog, spec.plants.growth_stage, "plants.growth_stage");
@@ -90,28 +135,10 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
     throw InputError(msg.str());
   }
 
-  for (int r = 0; r < rs.count; ++r) f.rows.push_back({r, geometry::Polyline2(frame.line(r * rs.pitch_m))});
-  for (int c = 0; c + 1 < rs.count; ++c) {
-    Corridor corridor;
-    corridor.index = c;
-    corridor.right_row = c;
-    corridor.left_row = c + 1;
-    corridor.centerline = geometry::Polyline2(frame.line((c + 0.5) * rs.pitch_m));
-    f.corridors.push_back(std::move(corridor));
-  }
-
-  // The terrain covers the rows, a pitch beside the outer ones and the headlands.
-  Eigen::AlignedBox2d box;
-  for (const auto& row : f.rows) {
-    for (const auto& p : row.line.points()) box.extend(p);
-  }
-  const Eigen::Vector2d pad(rs.headland_m, rs.pitch_m);
-  box = Eigen::AlignedBox2d(box.min() - pad, box.max() + pad);
-  box.extend(Eigen::Vector2d(frame.point(-rs.headland_m, -rs.pitch_m)));
-  box.extend(Eigen::Vector2d(frame.point(-rs.headland_m, rs.count * rs.pitch_m)));
-  box.extend(Eigen::Vector2d(frame.point(rs.length_m + rs.headland_m, -rs.pitch_m)));
-  box.extend(Eigen::Vector2d(frame.point(rs.length_m + rs.headland_m, rs.count * rs.pitch_m)));
-  f.terrain = detail::make_terrain(spec, frame, box, root);
+  Layout layout = layout_of(rs, frame);
+  f.rows = std::move(layout.rows);
+  f.corridors = std::move(layout.corridors);
+  f.terrain = detail::make_terrain(spec, frame, layout.box, root);
 
   // Plants: slots every plant_spacing_m along each row line, centred on it.
   std::vector<std::vector<Placed>> placed(static_cast<std::size_t>(rs.count));

@@ -96,15 +96,20 @@ Eigen::Vector3f rgb(const std::vector<double>& c) {
 
 }  // namespace
 
-Terrain make_terrain(const WorldSpec& spec, const RowFrame& frame, const Eigen::AlignedBox2d& box, const Rng& rng) {
-  const TerrainSpec& ts = spec.terrain;
-  const RowsSpec& rs = spec.rows;
+Terrain terrain_grid(const TerrainSpec& ts, const Eigen::AlignedBox2d& box) {
   Terrain t;
   t.cell_m = ts.cell_m;
   t.origin_x_m = box.min().x();
   t.origin_y_m = box.min().y();
   t.nx = static_cast<int>(std::ceil(box.sizes().x() / ts.cell_m)) + 1;
   t.ny = static_cast<int>(std::ceil(box.sizes().y() / ts.cell_m)) + 1;
+  return t;
+}
+
+Terrain make_terrain(const WorldSpec& spec, const RowFrame& frame, const Eigen::AlignedBox2d& box, const Rng& rng) {
+  const TerrainSpec& ts = spec.terrain;
+  const RowsSpec& rs = spec.rows;
+  Terrain t = terrain_grid(ts, box);
   const std::size_t n = static_cast<std::size_t>(t.nx) * t.ny;
 
   const Lattice coarse(box, ts.roughness_length_m, rng.stream("terrain.roughness"));

@@ -11,6 +11,9 @@
 
 namespace lavender::field::detail {
 
+// The grid's geometry over `box` (origin, cell, sample counts), no samples.
+Terrain terrain_grid(const TerrainSpec& ts, const Eigen::AlignedBox2d& box);
+
 Terrain make_terrain(const WorldSpec& spec, const RowFrame& frame, const Eigen::AlignedBox2d& box, const Rng& rng);
 
 }  // namespace lavender::field::detail

@@ -1,1 +1,1 @@
-lavender_module(geometry SOURCES pose.cc polyline.cc DEPS Eigen3::Eigen)
+lavender_module(geometry SOURCES pose.cc polyline.cc dubins.cc DEPS Eigen3::Eigen)

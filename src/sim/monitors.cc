@@ -4,8 +4,8 @@
 
 namespace lavender::sim {
 
-Monitors::Monitors(const MonitorParams& params, double row_length_m, std::int64_t limit_ticks)
-    : params_(params), row_length_m_(row_length_m), limit_ticks_(limit_ticks) {}
+Monitors::Monitors(const MonitorParams& params, double row_length_m, std::int64_t limit_ticks, double start_t_s)
+    : params_(params), row_length_m_(row_length_m), limit_ticks_(limit_ticks), start_t_s_(start_t_s) {}
 
 std::optional<Verdict> Monitors::check(const TickReading& r) {
   if (!r.finite || !std::isfinite(r.s_m)) return Verdict{Check::kNonFinite, Outcome::kDiverged, "non-finite physics state"};
@@ -31,7 +31,7 @@ std::optional<Verdict> Monitors::check(const TickReading& r) {
 bool Monitors::stuck(double t_s, double s_m) {
   progress_.emplace_back(t_s, s_m);
   while (progress_.size() > 1 && progress_.front().first < t_s - params_.stuck_window_s) progress_.pop_front();
-  return t_s >= params_.stuck_window_s && s_m - progress_.front().second < params_.stuck_progress_m;
+  return t_s - start_t_s_ >= params_.stuck_window_s && s_m - progress_.front().second < params_.stuck_progress_m;
 }
 
 bool Monitors::row_lost(double t_s, bool row_seen) {

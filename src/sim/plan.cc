@@ -9,7 +9,9 @@
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
 #include "lavender/sim/shard.h"
+#include "lavender/field/generator.h"
 #include "lavender/field/spec.h"
+#include "lavender/mission/route.h"
 #include "lavender/physics/urdf_model.h"
 
 namespace lavender::sim {
@@ -133,6 +135,7 @@ const std::vector<std::string> kRunSegmenters{"oracle", "colour", "nn"};
 struct FileChecks {
   std::map<std::string, int> corridor_counts;  // by world file and overrides
   std::set<std::string> urdfs;                 // loaded and found good
+  std::map<std::string, field::Field> layouts; // coverage: by world file and overrides
 };
 
 void check_world(const ScenarioParams& p, const RunPlan& run, const std::string& file,
@@ -148,6 +151,19 @@ void check_world(const ScenarioParams& p, const RunPlan& run, const std::string&
     throw InputError(file + ": corridors: " + run.id + " drives corridor " + std::to_string(run.corridor) + " but " +
                      p.world.file + " has " + std::to_string(it->second) + " (0 to " + std::to_string(it->second - 1) + ")");
   }
+}
+
+// A coverage route planned on the world's layout (its geometry: the same
+// for every seed), so that a turn that does not fit stops the plan. Returns
+// the route's first corridor.
+int check_route(const ScenarioParams& p, const std::string& file, FileChecks& checks) {
+  std::string key = p.world.file + "|";
+  for (const auto& o : p.world.set) key += o + ";";
+  auto it = checks.layouts.find(key);
+  if (it == checks.layouts.end()) {
+    it = checks.layouts.emplace(key, field::generate_layout(field::load_world(p.world.file, p.world.set))).first;
+  }
+  return mission::plan_route(it->second, *p.coverage, file).legs.front().corridor;
 }
 
 // The URDF parsed into the robot model (values and meshes checked there), so a
@@ -237,8 +253,10 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
       run.corridor = e.corridor >= 0 ? e.corridor
                                      : run.params.corridors[i % run.params.corridors.size()];
       run.config_used = config::to_json(run.params);
-      run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
       find_run_files(run.params, doc, config::folder_of(scenario_file));
+      // A coverage run starts in its route's first corridor.
+      if (run.params.coverage) run.corridor = check_route(run.params, file, checks);
+      run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
       check_files(doc, run, file, checks);
       variant.runs.push_back(std::move(run));
     }

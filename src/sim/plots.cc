@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "lavender/io/plot.h"
@@ -153,12 +155,19 @@ cv::Mat field_panel(const field::Field& field, const RunResult& r) {
   return plot.render();
 }
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A sample the row follower drove (all of a single-row run's).
+bool in_corridor(const Sample& s) { return s.phase == MissionPhase::kRow || s.phase == MissionPhase::kEntry; }
+
 // Lateral error against arc length for the given runs, one series each.
 io::Plot lateral_plot(const std::vector<const RunResult*>& runs, int height, bool one_run) {
   double smin = 0, smax = 0, emax = 0.05;
+  int last_leg = 0;
   for (const auto* r : runs) {
-    smax = std::max(smax, r->row_length_m);
+    if (!r->coverage) smax = std::max(smax, r->row_length_m);
     for (const auto& s : r->trajectory) {
+      if (!in_corridor(s)) continue;
       smin = std::min(smin, s.s_m), smax = std::max(smax, s.s_m);
       if (std::isfinite(s.lateral_m)) emax = std::max(emax, std::abs(s.lateral_m));
     }
@@ -171,7 +180,12 @@ io::Plot lateral_plot(const std::vector<const RunResult*>& runs, int height, boo
       .hline(0, {io::colour::kBlue, 1, false});
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::vector<double> s, e;
-    for (const auto& q : runs[i]->trajectory) s.push_back(q.s_m), e.push_back(q.lateral_m);
+    for (const auto& q : runs[i]->trajectory) {
+      if (!in_corridor(q)) continue;
+      if (!s.empty() && q.leg != last_leg) s.push_back(kNaN), e.push_back(kNaN);  // a coverage run's next corridor
+      s.push_back(q.s_m), e.push_back(q.lateral_m);
+      last_leg = q.leg;
+    }
     plot.line(s, e, {one_run ? io::colour::kGold : io::colour::series(static_cast<int>(i)), 2, false},
               one_run ? "" : run_line(*runs[i]));
   }
@@ -204,6 +218,116 @@ cv::Mat plot_scenario(const std::vector<RunResult>& runs) {
   io::Plot plot = lateral_plot(order, 560, false);
   plot.title(title).legend(order.size() > 8 ? io::LegendPlace::kBelow : io::LegendPlace::kTopRight);
   return plot.render();
+}
+
+namespace {
+
+cv::Scalar phase_colour(MissionPhase p) {
+  switch (p) {
+    case MissionPhase::kRow: return io::colour::kGold;
+    case MissionPhase::kLeave: return io::colour::kOrange;
+    case MissionPhase::kHeadland: return io::colour::kPurple;
+    case MissionPhase::kEntry: return io::colour::kBlue;
+  }
+  return io::colour::kBlack;
+}
+
+// The field from above with the whole path, one line per stretch of one phase.
+cv::Mat coverage_field_panel(const field::Field& field, const RunResult& r, const CoverageResult& c) {
+  io::Plot plot(kWidth, 400);
+  const field::Terrain& t = field.terrain;
+  const double xlo = t.origin_x_m, xhi = t.origin_x_m + (t.nx - 1) * t.cell_m;
+  const double ylo = t.origin_y_m, yhi = t.origin_y_m + (t.ny - 1) * t.cell_m;
+  const double ppm = (plot.area().width - 1) / (xhi - xlo);  // one scale both ways
+  plot.area_height(static_cast<int>(std::lround((yhi - ylo) * ppm)) + 1)
+      .x_range(xlo, xhi)
+      .y_range(ylo, yhi)
+      .legend(io::LegendPlace::kBelow)
+      .xlabel("x [m]")
+      .ylabel("y [m]")
+      .title(r.id + ": " + std::to_string(c.corridors_completed) + "/" + std::to_string(c.corridors_planned) +
+             " corridors, " + std::to_string(c.turns) + " turns, headland " + fmt("%.0f", c.headland_time_s) + " s, " +
+             run_line(r));
+  std::vector<double> px, py, cr;
+  for (const auto& p : field.plants) px.push_back(p.position.x()), py.push_back(p.position.y()), cr.push_back(p.canopy_radius_m);
+  plot.circles(px, py, cr, kCanopy, 0.5, "canopy");
+  std::vector<double> wx, wy, wr;
+  for (const auto& w : field.weeds) {
+    if (w.blocking) wx.push_back(w.position.x()), wy.push_back(w.position.y()), wr.push_back(w.canopy_radius_m);
+  }
+  if (!wx.empty()) plot.circles(wx, wy, wr, io::colour::kGrey, 0.6, "blocking weeds");
+
+  bool labelled[4] = {false, false, false, false};
+  for (std::size_t i = 0; i < r.trajectory.size();) {
+    const MissionPhase phase = r.trajectory[i].phase;
+    std::vector<double> x, y;
+    std::size_t j = i;
+    for (; j < r.trajectory.size() && r.trajectory[j].phase == phase; ++j) {
+      x.push_back(r.trajectory[j].position.x()), y.push_back(r.trajectory[j].position.y());
+    }
+    if (j < r.trajectory.size()) x.push_back(r.trajectory[j].position.x()), y.push_back(r.trajectory[j].position.y());
+    const int k = static_cast<int>(phase);
+    plot.line(x, y, {phase_colour(phase), 2, false}, labelled[k] ? "" : std::string("path: ") + phase_name(phase));
+    labelled[k] = true;
+    i = j;
+  }
+  std::vector<double> ex, ey, rx, ry;
+  for (const auto& leg : c.corridors) {
+    if (std::isfinite(leg.entry_xy.x())) ex.push_back(leg.entry_xy.x()), ey.push_back(leg.entry_xy.y());
+    if (std::isfinite(leg.row_end_xy.x())) rx.push_back(leg.row_end_xy.x()), ry.push_back(leg.row_end_xy.y());
+  }
+  if (!rx.empty()) plot.scatter(rx, ry, io::colour::kRed, 5, "hand-over: row end decided");
+  if (!ex.empty()) plot.scatter(ex, ey, io::colour::kGreen, 5, "hand-over: aligned at the entrance");
+  std::vector<double> kx, ky;
+  for (const auto& e : r.events) {
+    if (e.type != "collision") continue;
+    if (const auto at = event_xy(e, r.trajectory)) kx.push_back(at->x()), ky.push_back(at->y());
+  }
+  if (!kx.empty()) plot.scatter(kx, ky, io::colour::kRed, 8, "collision");
+  return plot.render();
+}
+
+std::string corridor_line(const CorridorResult& c) {
+  std::string s = "corridor " + std::to_string(c.corridor) + (c.direction > 0 ? " (+x)" : " (-x)") + ": ";
+  s += c.metrics.rmse_samples > 0 ? "RMSE " + fmt("%.3f", c.metrics.rmse_m) + " m, " : "";
+  if (std::isfinite(c.entry_lateral_m)) {
+    s += "entry " + fmt("%+.3f", c.entry_lateral_m) + " m " + fmt("%+.1f", c.entry_heading_deg) + " deg, ";
+  }
+  return s + c.reason + (c.success ? "" : " (" + c.phase + ")");
+}
+
+}  // namespace
+
+cv::Mat plot_coverage(const field::Field& field, const RunResult& r) {
+  if (!r.coverage) throw std::invalid_argument("plot_coverage: " + r.id + " is not a coverage run");
+  const CoverageResult& c = *r.coverage;
+  io::Plot lateral(kWidth, 300 + 18 * static_cast<int>(c.corridors.size()));
+  double emax = 0.05, smin = 0, smax = 0;
+  for (const auto& q : r.trajectory) {
+    if (!in_corridor(q)) continue;
+    emax = std::max(emax, std::abs(q.lateral_m)), smin = std::min(smin, q.s_m), smax = std::max(smax, q.s_m);
+  }
+  lateral.x_range(smin - 0.2, smax + 0.2)
+      .y_range(-1.15 * emax, 1.15 * emax)
+      .legend(io::LegendPlace::kBelow)
+      .xlabel("distance into the corridor s [m], in its driving direction")
+      .ylabel("lateral error [m], + = left")
+      .title("every corridor's lateral error; a dot: the hand-over from the headland")
+      .hline(0, {io::colour::kBlue, 1, false});
+  for (std::size_t k = 0; k < c.corridors.size(); ++k) {
+    const CorridorResult& leg = c.corridors[k];
+    std::vector<double> s, e;
+    std::optional<std::pair<double, double>> handover;
+    for (const auto& q : r.trajectory) {
+      if (q.leg != leg.leg || !in_corridor(q)) continue;
+      if (!handover && q.phase == MissionPhase::kEntry) handover = {q.s_m, q.lateral_m};
+      s.push_back(q.s_m), e.push_back(q.lateral_m);
+    }
+    const cv::Scalar colour = io::colour::series(static_cast<int>(k));
+    lateral.line(s, e, {colour, 2, false}, corridor_line(leg));
+    if (handover) lateral.scatter({handover->first}, {handover->second}, colour, 5);
+  }
+  return io::stack_vertical({coverage_field_panel(field, r, c), lateral.render()});
 }
 
 }  // namespace lavender::sim

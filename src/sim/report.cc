@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "csv.h"
 #include "lavender_git_commit.h"
@@ -43,6 +44,36 @@ void visit_timing(T& t, F&& f) {
   f("setup_s", t.setup_s);
   f("frames", t.frames);
   f("ticks", t.ticks);
+}
+
+template <class C, class F>
+void visit_corridor(C& c, F&& f) {
+  f("leg", c.leg);
+  f("corridor", c.corridor);
+  f("direction", c.direction);
+  f("success", c.success);
+  f("reason", c.reason);
+  f("phase", c.phase);
+  f("length_m", c.length_m);
+  f("headland_time_s", c.headland_time_s);
+  f("entry_lateral_m", c.entry_lateral_m);
+  f("entry_heading_deg", c.entry_heading_deg);
+  f("t_start_s", c.t_start_s);
+  f("t_end_s", c.t_end_s);
+  f("entry_x", c.entry_xy.x());
+  f("entry_y", c.entry_xy.y());
+  f("row_end_x", c.row_end_xy.x());
+  f("row_end_y", c.row_end_xy.y());
+}
+
+template <class C, class F>
+void visit_coverage(C& c, F&& f) {
+  f("corridors_planned", c.corridors_planned);
+  f("corridors_completed", c.corridors_completed);
+  f("turns", c.turns);
+  f("headland_time_s", c.headland_time_s);
+  f("collisions", c.collisions);
+  f("failed_phase", c.failed_phase);
 }
 
 template <class R, class F>
@@ -140,6 +171,48 @@ std::string common_type(const std::vector<const RunResult*>& runs) {
   return runs.front()->type;
 }
 
+json coverage_json(const CoverageResult& c) {
+  json j;
+  visit_coverage(c, [&](const char* k, const auto& v) { j[k] = v; });
+  j["corridors"] = json::array();
+  for (const CorridorResult& leg : c.corridors) {
+    json e, m;
+    visit_corridor(leg, [&](const char* k, const auto& v) {
+      if constexpr (std::is_floating_point_v<std::decay_t<decltype(v)>>) {
+        e[k] = number_or_null(v);
+      } else {
+        e[k] = v;
+      }
+    });
+    e["outcome"] = outcome_name(leg.outcome);
+    visit_metrics(leg.metrics, [&](const char* k, const auto& v) { m[k] = v; });
+    e["metrics"] = m;
+    j["corridors"].push_back(e);
+  }
+  return j;
+}
+
+CoverageResult read_coverage(const std::filesystem::path& file, const json& j) {
+  CoverageResult c;
+  const FieldReader top(file, j, "coverage.");
+  visit_coverage(c, top);
+  const json& corridors = top.at("corridors");
+  if (!corridors.is_array()) top.fail("corridors", "must be a list", corridors);
+  for (std::size_t i = 0; i < corridors.size(); ++i) {
+    const std::string where = "coverage.corridors[" + std::to_string(i) + "].";
+    CorridorResult leg;
+    const FieldReader e(file, corridors[i], where);
+    visit_corridor(leg, e);
+    const json& outcome = e.at("outcome");
+    const auto o = outcome.is_string() ? outcome_from_name(outcome.get<std::string>()) : std::nullopt;
+    if (!o) e.fail("outcome", "must be an outcome name (success, collision, ...)", outcome);
+    leg.outcome = *o;
+    visit_metrics(leg.metrics, FieldReader(file, e.at("metrics"), where + "metrics."));
+    c.corridors.push_back(leg);
+  }
+  return c;
+}
+
 std::string md_cell(std::string s) {
   for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2) s.replace(p, 1, "\\|");
   for (char& c : s) c = c == '\n' ? ' ' : c;
@@ -186,8 +259,10 @@ RunFileTexts run_file_texts(const RunResult& r, int every_n_ticks) {
   if (!r.trajectory.empty() && rows.back() != r.trajectory.size() - 1) rows.push_back(r.trajectory.size() - 1);
 
   RunFileTexts out;
-  out.trajectory_csv =
-      "t_s,x,y,z,yaw,v_cmd,omega_cmd,v_meas,omega_meas,s_m,lateral_m,cluster_first,cluster_last,d_px,end_of_row\n";
+  // Coverage runs add the leg and the phase; single-row files stay as they were.
+  const bool coverage = r.coverage.has_value();
+  out.trajectory_csv = "t_s,x,y,z,yaw,v_cmd,omega_cmd,v_meas,omega_meas,s_m,lateral_m,cluster_first,cluster_last,d_px,end_of_row";
+  out.trajectory_csv += coverage ? ",leg,phase\n" : "\n";
   out.trajectory_tum = "# timestamp tx ty tz qx qy qz qw\n";
   char line[512];
   for (std::size_t i : rows) {
@@ -197,6 +272,10 @@ RunFileTexts run_file_texts(const RunResult& r, int every_n_ticks) {
                   s.position.x(), s.position.y(), s.position.z(), s.pose.yaw, s.v_cmd, s.omega_cmd, s.v_meas,
                   s.omega_meas, s.s_m, s.lateral_m, s.cluster_first, s.cluster_last, s.d_px, s.end_of_row ? 1 : 0);
     out.trajectory_csv += line;
+    if (coverage) {
+      out.trajectory_csv.pop_back();  // the newline
+      out.trajectory_csv.append(",").append(std::to_string(s.leg)).append(",").append(phase_name(s.phase)).append("\n");
+    }
     const Eigen::Quaterniond q = s.orientation.normalized();
     std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", s.t_s, s.position.x(),
                   s.position.y(), s.position.z(), q.x(), q.y(), q.z(), q.w());
@@ -247,6 +326,11 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::fil
                     omega_meas = column("omega_meas"), s_m = column("s_m"), lateral = column("lateral_m"),
                     first = column("cluster_first"), last = column("cluster_last"), d = column("d_px"),
                     eor = column("end_of_row");
+  // Coverage runs' columns, when there.
+  const auto leg_it = std::find(header.begin(), header.end(), "leg");
+  const auto phase_it = std::find(header.begin(), header.end(), "phase");
+  const bool coverage = leg_it != header.end() && phase_it != header.end();
+  const auto leg = static_cast<std::size_t>(leg_it - header.begin()), phase = static_cast<std::size_t>(phase_it - header.begin());
   std::vector<Sample> out;
   for (int row = 2; std::getline(in, line); ++row) {
     if (line.empty()) continue;
@@ -276,6 +360,12 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::fil
     s.cluster_last = static_cast<int>(num(last));
     s.d_px = num(d);
     s.end_of_row = num(eor) != 0;
+    if (coverage) {
+      s.leg = static_cast<int>(num(leg));
+      const auto p = phase_from_name(cells[phase]);
+      if (!p) throw InputError(file.string() + ": row " + std::to_string(row) + ": phase: must be row, leave, headland or entry, got " + cells[phase]);
+      s.phase = *p;
+    }
     out.push_back(s);
   }
   return out;
@@ -295,6 +385,7 @@ json result_json(const RunResult& r) {
   j["timing"] = t;
   j["config_used"] = r.config_used;
   j["software"] = software_json();
+  if (r.coverage) j["coverage"] = coverage_json(*r.coverage);
   return j;
 }
 
@@ -323,11 +414,12 @@ RunResult parse_result_json(const std::string& text, const std::filesystem::path
   // Results written before the set-up was split have its total only.
   if (top.at("timing").contains("setup")) visit_setup_parts(r.timing.setup, FieldReader(file, timing.at("setup"), "timing.setup."));
   r.config_used = top.at("config_used");
+  if (j.contains("coverage")) r.coverage = read_coverage(file, top.at("coverage"));
   return r;
 }
 
 json run_entry(const RunResult& r) {
-  return {{"test", r.index + 1},
+  json e = {{"test", r.index + 1},
           {"id", r.id},
           {"type", r.type},
           {"seed", r.seed},
@@ -343,6 +435,12 @@ json run_entry(const RunResult& r) {
           // The closed loop's own: loading the world and starting the
           // renderer (timing.setup_s in result.json) are not in wall_seconds.
           {"real_time_factor", r.wall_seconds > 0 ? json(r.sim_seconds / r.wall_seconds) : json()}};
+  if (r.coverage) {
+    json c = coverage_json(*r.coverage);
+    c.erase("corridors");  // result.json has them
+    e["coverage"] = c;
+  }
+  return e;
 }
 
 json summary_json(const std::vector<RunResult>& runs, const json& config_given, const json& config_used,
@@ -418,6 +516,30 @@ std::string table_markdown(const std::vector<RunResult>& runs, const std::string
       << " m of arc length over the part of the row each run drove. Overall: mean ± sample standard deviation "
          "(n − 1) over the "
       << st.rmse_runs << " of " << st.runs << " runs that drove part of the row, failed runs included.\n";
+  for (const RunResult* r : order) {
+    if (r->coverage) out << "\n" << corridor_table_markdown(*r);
+  }
+  return out.str();
+}
+
+std::string corridor_table_markdown(const RunResult& r) {
+  std::ostringstream out;
+  if (!r.coverage) return "";
+  const CoverageResult& c = *r.coverage;
+  out << "#### test " << r.index + 1 << " (" << md_cell(r.id) << "): " << c.corridors_completed << "/"
+      << c.corridors_planned << " corridors, " << c.turns << " turns, headland " << fixed(c.headland_time_s, 1)
+      << " s, collisions " << c.collisions << (c.failed_phase.empty() ? "" : ", failed in the " + c.failed_phase + " phase")
+      << "\n\n";
+  out << "| Corridor | Direction | Path length [m] | RMSE [m] | Entry lateral [m] | Entry heading [deg] | Turn into it [s] | Result |\n";
+  out << "| ---: | --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  const auto or_dash = [](double v, int decimals) { return std::isfinite(v) ? fixed(v, decimals) : std::string("–"); };
+  for (const CorridorResult& leg : c.corridors) {
+    out << "| " << leg.corridor << " | " << (leg.direction > 0 ? "+x" : "−x") << " | " << fixed(leg.metrics.path_m, 2)
+        << " | " << (leg.metrics.rmse_samples > 0 ? fixed(leg.metrics.rmse_m, 3) : "–") << " | "
+        << or_dash(leg.entry_lateral_m, 3) << " | " << or_dash(leg.entry_heading_deg, 1) << " | "
+        << fixed(leg.headland_time_s, 1) << " | " << md_cell(leg.reason) << (leg.success ? "" : " (" + leg.phase + ")")
+        << " |\n";
+  }
   return out.str();
 }
 

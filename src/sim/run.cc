@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lavender/common/stopwatch.h"
+#include "lavender/sim/coverage.h"
 #include "lavender/sim/metrics.h"
 #include "lavender/sim/recorder.h"
 
@@ -108,6 +109,8 @@ RunState start_run(const World& world, const RunPlan& plan) {
       .wall_start = wall0,
   };
 
+  run.centerline = corridor.centerline;
+  run.mission = start_mission(world, run);
   const geometry::Pose2 start = start_pose(corridor.centerline, p.start, start_rng);
   run.physics->set_robot_pose(start);
   // Let the robot settle on its wheels before the clock starts.
@@ -141,9 +144,12 @@ void decide(RunState& run) {
   if (!run.camera_tick) return;
   {
     Stopwatch w(run.result.timing.control_s);
-    run.decision = run.controller.step(
-        run.mask, resized_nearest(run.frame.depth_m, run.params.perception.width, run.params.perception.height),
-        run.odometry.state().pose);
+    run.decision = mission_drives(run)
+                       ? mission_decide(run)
+                       : run.controller.step(run.mask,
+                                             resized_nearest(run.frame.depth_m, run.params.perception.width,
+                                                             run.params.perception.height),
+                                             run.odometry.state().pose);
   }
   ++run.result.timing.frames;
   run.commands.push(run.tick, physics::DriveCommand{run.decision.command.v, run.decision.command.omega});
@@ -177,8 +183,7 @@ void record(const World& world, RunState& run) {
   s.omega_cmd = run.in_force.omega_radps;
   s.v_meas = state.velocity_in_base.x();
   s.omega_meas = state.yaw_rate_radps;
-  const geometry::Projection where = locate(world.field.corridors.at(static_cast<std::size_t>(run.corridor)).centerline,
-                                            {state.pose.x, state.pose.y});
+  const geometry::Projection where = locate(run.centerline, {state.pose.x, state.pose.y});
   s.s_m = where.s;
   s.lateral_m = where.lateral;
   if (run.decision.cluster) {
@@ -187,6 +192,10 @@ void record(const World& world, RunState& run) {
     s.d_px = *run.decision.d_px;
   }
   s.end_of_row = run.decision.end_of_row;
+  if (run.mission) {
+    s.leg = static_cast<int>(run.mission->leg);
+    s.phase = run.mission->phase;
+  }
   run.result.trajectory.push_back(s);
 
   const physics::StepEvents& ev = run.physics->events();
@@ -197,22 +206,29 @@ void monitor(RunState& run) {
   enter(run, Stage::kMonitor, Stage::kSense);
   const Sample& s = run.result.trajectory.back();
   const physics::StepEvents& ev = run.physics->events();
-  run.verdict = run.monitors.check({.tick = run.tick,
-                                    .t_s = s.t_s,
-                                    .s_m = s.s_m,
-                                    .lateral_m = s.lateral_m,
-                                    .finite = run.physics->robot_state().finite,
-                                    .collided = !ev.collisions.empty(),
-                                    .decided = run.camera_tick,
-                                    .end_of_row = run.decision.end_of_row,
-                                    .row_seen = run.decision.row_seen()});
+  const TickReading reading{.tick = run.tick,
+                            .t_s = s.t_s,
+                            .s_m = s.s_m,
+                            .lateral_m = s.lateral_m,
+                            .finite = run.physics->robot_state().finite,
+                            .collided = !ev.collisions.empty(),
+                            .decided = run.camera_tick,
+                            .end_of_row = run.decision.end_of_row,
+                            .row_seen = run.decision.row_seen()};
+  if (!run.mission) {
+    run.verdict = run.monitors.check(reading);
+  } else {
+    // Off the rows the row's monitors have nothing to watch.
+    const std::optional<Verdict> row = mission_drives(run) ? std::nullopt : run.monitors.check(reading);
+    run.verdict = mission_monitor(run, reading, row);
+  }
   if (!run.verdict) return;
   run.next = Stage::kEnded;
   if (run.verdict->check == Check::kCollision) {
     const auto& c = ev.collisions.front();
     run.result.events.push_back({s.t_s, "collision", {{"kind", c.kind == field::InstanceKind::kLavender ? "lavender" : "weed"},
                                                       {"index", c.index}, {"x", c.point.x()}, {"y", c.point.y()}}});
-  } else if (run.verdict->check == Check::kEndOfRow) {
+  } else if (run.verdict->check == Check::kEndOfRow && !run.mission) {  // a mission logs its own
     run.result.events.push_back(
         {s.t_s, "end_of_row", {{"s_m", s.s_m}, {"distance_to_end_m", run.verdict->distance_to_end_m}}});
   }
@@ -236,8 +252,12 @@ RunResult finish(RunState&& run) {
   r.reason = outcome_name(r.outcome);
   r.sim_seconds = r.trajectory.empty() ? 0.0 : r.trajectory.back().t_s;
   r.row_length_m = run.row_length_m;
-  compute_rmse(r.trajectory, run.row_length_m, run.params.loop.rmse_spacing_m, r.metrics);
-  r.metrics.path_m = path_length_in_row(r.trajectory, run.row_length_m);
+  if (run.mission) {
+    finish_mission(*run.mission, r, run.params.loop.rmse_spacing_m);
+  } else {
+    compute_rmse(r.trajectory, run.row_length_m, run.params.loop.rmse_spacing_m, r.metrics);
+    r.metrics.path_m = path_length_in_row(r.trajectory, run.row_length_m);
+  }
   r.metrics.brushes = static_cast<int>(run.physics->total_brushes());
   r.events.push_back({r.sim_seconds, "termination", {{"reason", r.reason}, {"detail", run.verdict->detail}}});
   r.wall_seconds = seconds_since(run.wall_start);

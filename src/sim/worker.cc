@@ -148,7 +148,8 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
   const auto t1 = Clock::now();
   done.files = run_file_texts(r, plan.params.loop.trajectory_every_ticks);
   write_samples_and_events(run_dir, done.files);
-  io::write_bgr(run_dir / "trajectory.png", plot_run(cached.world->field, r));
+  io::write_bgr(run_dir / "trajectory.png",
+                r.coverage ? plot_coverage(cached.world->field, r) : plot_run(cached.world->field, r));
   r.timing.output_s = seconds_since(t1);
   // result.json last, now with the output time: its presence marks the run finished.
   done.files.result_json = result_json(r).dump(2) + "\n";

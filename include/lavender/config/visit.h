@@ -12,13 +12,17 @@
 //   };
 //
 // Field types: double, int, bool, std::string, std::uint64_t, std::vector of
-// those, nested structs with a `visit`, and std::vector of such structs.
-// A key absent from the YAML keeps the struct's default.
+// those, nested structs with a `visit`, std::vector of such structs, and
+// std::optional of a struct: an optional block (absent from the YAML, it
+// stays empty and is left out of the JSON; present, even as `{}`, it is read
+// with its defaults filled in). A key absent from the YAML keeps the
+// struct's default.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -73,6 +77,13 @@ class Checker {
 
 template <class T>
 concept Visitable = requires(T& t) { &T::template visit<struct ProbeVisitor>; };
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {
+  using Element = T;
+};
 
 template <class T>
 struct IsVector : std::false_type {};
@@ -146,6 +157,10 @@ class Reader {
   void convert(const YAML::Node& node, const std::string& path, T& value) {
     if constexpr (Visitable<T>) {
       read_struct(node, path, value);
+    } else if constexpr (IsOptional<T>::value) {
+      static_assert(Visitable<typename IsOptional<T>::Element>, "std::optional holds a struct with a visit");
+      if (!value) value.emplace();
+      read_struct(node, path, *value);
     } else if constexpr (IsVector<T>::value) {
       if (!node.IsSequence()) fail_at(doc_, path, "must be a list", describe(node));
       T result(node.size());
@@ -186,14 +201,23 @@ class JsonWriter {
 
   template <class T>
   void operator()(const char* key, T& value) {
-    out_[key] = to_json(value);
+    put(key, value);
   }
   template <class T, class R>
   void operator()(const char* key, T& value, const Rule<R>&) {
-    out_[key] = to_json(value);
+    put(key, value);
   }
 
  private:
+  template <class T>
+  void put(const char* key, const T& value) {
+    if constexpr (IsOptional<T>::value) {
+      if (value) out_[key] = write(*value);  // an empty block is left out
+    } else {
+      out_[key] = to_json(value);
+    }
+  }
+
   template <class T>
   static nlohmann::json to_json(const T& value) {
     if constexpr (Visitable<T>) {

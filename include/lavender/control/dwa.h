@@ -7,6 +7,9 @@
 // are inadmissible; the rest are scored by heading to the goal, clearance
 // and speed, and the best is commanded. No admissible velocity: stop.
 //
+// A command (v, omega) is rolled out as the arc (v, yaw_response * omega):
+// the yaw rate the robot really reaches.
+//
 // Obstacles are circles in the plane (plant cores and canopies from the
 // field's map, points from the depth image near row ends), in the same frame
 // as the robot's pose. Pure functions of their inputs: no state, no clock.
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "lavender/config/visit.h"
+#include "lavender/geometry/polyline.h"
 #include "lavender/geometry/pose.h"
 
 namespace lavender::control {
@@ -30,11 +34,15 @@ struct DwaParams {
   double rollout_dt_s = 0.1;      // and checked every this often
   int v_samples = 7;              // samples across the window in v
   int omega_samples = 15;         // and in omega
-  double robot_radius_m = 0.5;    // the footprint as a circle (the Husky: 0.99 x 0.67 m, half-diagonal 0.6)
+  double yaw_response = 1.0;      // the yaw rate the robot reaches per commanded yaw rate, for the rollouts (a skid-steer slips: about 0.5)
+  double robot_radius_m = 0.5;    // the footprint: circles of this radius (the Husky: 0.99 x 0.67 m, half-diagonal 0.6)
+  std::vector<double> footprint_offsets_m{0.0};  // their centres, this far ahead of the base along its heading
   double min_clearance_m = 0.05;  // arcs nearer than this are inadmissible: covers the path between checks
   double clearance_cap_m = 1.0;   // clearance beyond this scores no better
   double heading_weight = 1.0;    // cost of the angle between the arc's end heading and the goal's bearing (rad)
+  double goal_heading_weight = 0; // cost of the angle between the arc's end heading and the goal's own yaw (rad): for a goal on a path, its direction there
   double distance_weight = 1.0;   // cost of the arc end's distance to the goal (m)
+  double path_weight = 0;         // cost of the arc end's distance from the path (m), when a path is given
   double clearance_weight = 0.3;  // reward of the arc's least clearance (m, capped)
   double speed_weight = 0.2;      // reward of speed (m/s)
 
@@ -49,11 +57,15 @@ struct DwaParams {
     v("rollout_dt_s", rollout_dt_s, config::positive());
     v("v_samples", v_samples, config::int_at_least(2));
     v("omega_samples", omega_samples, config::int_at_least(3));
+    v("yaw_response", yaw_response, config::in_range(0.05, 1.0));
     v("robot_radius_m", robot_radius_m, config::positive());
+    v("footprint_offsets_m", footprint_offsets_m);
     v("min_clearance_m", min_clearance_m, config::non_negative());
     v("clearance_cap_m", clearance_cap_m, config::positive());
     v("heading_weight", heading_weight, config::non_negative());
+    v("goal_heading_weight", goal_heading_weight, config::non_negative());
     v("distance_weight", distance_weight, config::non_negative());
+    v("path_weight", path_weight, config::non_negative());
     v("clearance_weight", clearance_weight, config::non_negative());
     v("speed_weight", speed_weight, config::non_negative());
   }
@@ -71,10 +83,11 @@ struct DwaCommand {
 };
 
 // The best admissible (v, omega) from the current velocities towards the
-// goal's position, or nullopt when no velocity in the window is admissible
+// goal's position (and its yaw, with goal_heading_weight), or nullopt when no velocity in the window is admissible
 // (the caller stops). `v_now`, `omega_now`: the robot's measured velocities.
+// `path`: the path the goal lies on, for path_weight (may be null).
 std::optional<DwaCommand> dwa_step(const geometry::Pose2& pose, double v_now, double omega_now,
                                    const geometry::Pose2& goal, const std::vector<Obstacle>& obstacles,
-                                   const DwaParams& params);
+                                   const DwaParams& params, const geometry::Polyline2* path = nullptr);
 
 }  // namespace lavender::control

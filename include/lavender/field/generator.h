@@ -14,6 +14,12 @@ namespace lavender::field {
 
 Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatalog& catalog);
 
+// The field's geometry alone, without drawing anything: rows, corridor
+// centerlines (no widths), pitch, length, headland and the terrain's grid
+// (no samples); no plants, weeds or models. The same lines and grid as
+// generate_field gives for any seed. For checking plans against a world.
+Field generate_layout(const WorldSpec& spec);
+
 // Loads the catalogue from `assets_dir` first (see models.h).
 Field generate_field(const WorldSpec& spec, std::uint64_t seed, const std::filesystem::path& assets_dir);
 

@@ -45,7 +45,9 @@ struct TickReading {
 };
 
 // Which check ended the run (the list above).
-enum class Check { kNonFinite, kCollision, kPassedRowEnd, kLeftCorridor, kEndOfRow, kRowLost, kStuck, kTimeLimit };
+// (kMissedEntry: coverage runs' headland only, coverage.h.)
+enum class Check { kNonFinite, kCollision, kPassedRowEnd, kLeftCorridor, kEndOfRow, kRowLost, kStuck, kTimeLimit,
+                   kMissedEntry };
 
 struct Verdict {
   Check check = Check::kTimeLimit;
@@ -57,7 +59,9 @@ struct Verdict {
 class Monitors {
  public:
   // `limit_ticks`: the tick count of params.time_limit_s at the physics rate.
-  Monitors(const MonitorParams& params, double row_length_m, std::int64_t limit_ticks);
+  // `start_t_s`: when this row starts (a coverage run's later corridors):
+  // the stuck check waits a whole window from it.
+  Monitors(const MonitorParams& params, double row_length_m, std::int64_t limit_ticks, double start_t_s = 0);
 
   // Readings come one a tick, in order. nullopt: the run goes on.
   std::optional<Verdict> check(const TickReading& reading);
@@ -69,6 +73,7 @@ class Monitors {
   MonitorParams params_;
   double row_length_m_ = 0;
   std::int64_t limit_ticks_ = 0;
+  double start_t_s_ = 0;
   std::deque<std::pair<double, double>> progress_;  // (t, s) over the stuck window
   double no_gap_since_s_ = -1;                      // -1: the latest decision had a gap
 };

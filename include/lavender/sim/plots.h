@@ -24,7 +24,18 @@ namespace lavender::sim {
 // rings that plant.
 cv::Mat plot_run(const field::Field& field, const RunResult& r);
 
-// All runs' lateral error against distance along the row in one plot, one
+// A coverage run (its result has `coverage`; std::invalid_argument if not),
+// two panels. Top: the whole field from above at one scale both ways,
+// canopies and blocking weeds, the path coloured by phase (row gold, leave
+// orange, headland purple, entry blue), the hand-over points (row end
+// decided red, aligned at the entrance green) and collisions. Bottom: every
+// corridor's lateral error against distance into it, one colour each, with
+// the hand-over from the headland as a dot, and a legend line per corridor
+// (RMSE, entry errors, outcome and, for a failure, its phase).
+cv::Mat plot_coverage(const field::Field& field, const RunResult& r);
+
+// All runs' lateral error (the corridors' samples of coverage runs, one
+// line per corridor) against distance along the row in one plot, one
 // colour per run with a legend (test number, seed, RMSE, outcome), and the
 // batch's success rate and RMSE mean +/- std in the title.
 cv::Mat plot_scenario(const std::vector<RunResult>& runs);

@@ -83,7 +83,9 @@ RunResult parse_result_json(const std::string& text, const std::filesystem::path
 
 // The per_run object of summary.json: test (index + 1), id, type, seed,
 // corridor, path_m, rmse_m (null without samples), rmse_samples, success,
-// reason, brushes, sim_seconds, wall_seconds.
+// reason, brushes, sim_seconds, wall_seconds, real_time_factor; coverage
+// runs add `coverage` (corridors_planned, corridors_completed, turns,
+// headland_time_s, collisions, failed_phase).
 nlohmann::json run_entry(const RunResult& r);
 
 // summary.json. Top-level keys, exactly: runs, successes, success_rate,
@@ -104,6 +106,13 @@ nlohmann::json summary_json(const std::vector<RunResult>& runs, const nlohmann::
 // decimals) and the success rate "3/3 (100 %)", then a note on how RMSE was
 // sampled and averaged.
 std::string table_markdown(const std::vector<RunResult>& runs, const std::string& title);
+
+// A coverage run's corridors (empty for another run): a heading with the
+// run's corridors completed / planned, turns, headland time, collisions
+// and the failed phase, then Corridor | Direction | Path length [m] | RMSE
+// [m] | Entry lateral [m] | Entry heading [deg] | Turn into it [s] | Result.
+// table_markdown appends one for each coverage run.
+std::string corridor_table_markdown(const RunResult& r);
 
 // The same as CSV with full precision, columns
 //   test,id,seed,type,path_m,rmse_m,rmse_std_m,success,successes,runs,reason

@@ -3,6 +3,7 @@
 // regress.h.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,12 +29,20 @@ enum class Outcome {
   kRowLost,          // no gap in the histogram for too long
   kEarlyEndOfRow,    // the controller reported end of row far from the row's end
   kDiverged,         // the physics state became non-finite, or the robot left the field
+  kMissedEntry,      // coverage: the robot passed a corridor's hand-over pose without being aligned
   kError,            // the run could not be carried out (an exception, a crash)
 };
 
 const char* outcome_name(Outcome o);  // "success", "collision", "timeout", ...
 // The inverse of outcome_name(); nullopt for a name that is none of them.
 std::optional<Outcome> outcome_from_name(std::string_view name);
+
+// Where a coverage run is (docs/coverage.md): in a corridor, the row
+// follower drives (entry, then row); between corridors the headland
+// controller does (leave, then headland). Single-row runs are all kRow.
+enum class MissionPhase { kRow, kLeave, kHeadland, kEntry };
+const char* phase_name(MissionPhase phase);  // "row", "leave", "headland", "entry"
+std::optional<MissionPhase> phase_from_name(std::string_view name);
 
 // One sample of the run, taken every physics tick.
 struct Sample {
@@ -50,6 +59,11 @@ struct Sample {
   int cluster_first = -1, cluster_last = -1;                   // -1: no gap
   double d_px = 0;
   bool end_of_row = false;
+  // Coverage runs: the route's leg (s_m and lateral_m are along its
+  // corridor, in its driving direction; on the headland, the next leg's)
+  // and the phase.
+  int leg = 0;
+  MissionPhase phase = MissionPhase::kRow;
 };
 
 struct Event {
@@ -107,6 +121,35 @@ struct Timing {
   std::int64_t ticks = 0;         // physics steps
 };
 
+// One corridor of a coverage run.
+struct CorridorResult {
+  int leg = 0;                    // position in the route
+  int corridor = 0;
+  int direction = 1;              // +1 from the row start, -1 back from its end
+  bool success = false;           // the row follower drove it to its end
+  Outcome outcome = Outcome::kError;
+  std::string reason;             // outcome_name(outcome)
+  std::string phase;              // where it ended: "row" or "entry" (a failure in the turn after it: "leave" or "headland")
+  Metrics metrics;                // RMSE and path over the corridor, as for a single-row run
+  double length_m = 0;            // of its centerline
+  double headland_time_s = 0;     // the turn that led into it (0 for the first)
+  double entry_lateral_m = 0;     // at coverage.entry_check_m into it; NaN when not reached, or for the first leg
+  double entry_heading_deg = 0;
+  double t_start_s = 0, t_end_s = 0;  // the row follower took over; the leg ended
+  Eigen::Vector2d entry_xy = Eigen::Vector2d::Constant(std::nan(""));    // hand-over to the row follower
+  Eigen::Vector2d row_end_xy = Eigen::Vector2d::Constant(std::nan(""));  // the row's end decided: the headland controller takes over
+};
+
+struct CoverageResult {
+  int corridors_planned = 0;
+  int corridors_completed = 0;
+  int turns = 0;                  // headland turns completed (hand-overs to the next corridor)
+  double headland_time_s = 0;     // leave and headland phases, all turns
+  int collisions = 0;             // anywhere, headland included (a collision ends the run)
+  std::string failed_phase;       // empty on success; else row, leave, headland or entry
+  std::vector<CorridorResult> corridors;  // driven or started, in route order
+};
+
 struct RunResult {
   int index = 0;                  // position in the scenario's run list
   std::string id;                 // folder name, e.g. "run_00_seed_1"
@@ -124,6 +167,7 @@ struct RunResult {
   std::vector<Sample> trajectory;
   std::vector<Event> events;
   nlohmann::json config_used;     // the run's full configuration, defaults filled in
+  std::optional<CoverageResult> coverage;  // coverage runs only
 };
 
 }  // namespace lavender::sim

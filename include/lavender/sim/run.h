@@ -39,6 +39,7 @@
 
 #include "lavender/common/rng.h"
 #include "lavender/control/row_follower.h"
+#include "lavender/geometry/polyline.h"
 #include "lavender/perception/segmenter.h"
 #include "lavender/physics/world.h"
 #include "lavender/render/view.h"
@@ -69,6 +70,8 @@ RunResult named_result(const RunPlan& plan);
 enum class Stage { kSense, kPerceive, kDecide, kActuate, kRecord, kMonitor, kEnded };
 const char* stage_name(Stage stage);  // "sense", "perceive", ...
 
+struct Mission;  // coverage.h
+
 // Everything one run owns and changes. Made by start_run(), changed only by
 // the stages; callers read it between them.
 struct RunState {
@@ -86,8 +89,10 @@ struct RunState {
   Monitors monitors;
   LatencyQueue commands;                 // decided, not yet in force
   WheelOdometry odometry;                // from the measured wheel speeds, updated by actuate
+  std::shared_ptr<Mission> mission;      // a coverage run's route and phase (coverage.h); null for one row
 
   // Where the run is.
+  geometry::Polyline2 centerline;        // what s and lateral are measured along: the corridor's (a coverage run's current leg's)
   std::int64_t tick = 0;                 // physics steps run since the start: actuate adds one
   Stage next = Stage::kSense;            // the stage due
   bool camera_tick = false;              // this tick takes a frame (set by sense)

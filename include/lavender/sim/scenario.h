@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "lavender/common/rng.h"
 #include "lavender/config/visit.h"
 #include "lavender/control/params.h"
+#include "lavender/mission/params.h"
 #include "lavender/perception/params.h"
 #include "lavender/physics/params.h"
 #include "lavender/render/camera.h"
@@ -182,6 +184,8 @@ struct ScenarioParams {
   physics::PhysicsParams physics;
   physics::RobotParams robot;
   SweepParams sweep;
+  // A whole-field mission (docs/coverage.md); absent: one corridor a run.
+  std::optional<mission::CoverageParams> coverage;
 
   template <class V>
   void visit(V& v) {
@@ -201,6 +205,7 @@ struct ScenarioParams {
     v("physics", physics);
     v("robot", robot);
     v("sweep", sweep);
+    v("coverage", coverage);
   }
   void validate(const config::Checker& c) const;
 };
