@@ -1,6 +1,8 @@
 # The whole of tuscania_b, corridor after corridor: 15 corridors of 25 m,
 # serpentine, with headland turns between them (docs/coverage.md). The
-# oracle by default; --set perception.segmenter=nn for the network.
+# oracle by default; --set perception.segmenter=nn for the network. The
+# robust row follower: the paper's collides in corridor 13 of this field's
+# narrow rows (a cluster jump at a gap), a row failure, not a turn's.
 name: coverage_tuscania_b
 description: "Every corridor of tuscania_b, serpentine"
 world:
@@ -18,5 +20,7 @@ monitors:
   time_limit_s: 2400
 perception:
   segmenter: oracle
+controller:
+  mode: robust
 coverage:
   pattern: serpentine

@@ -1,5 +1,7 @@
 // The configuration machinery: defaults, rules, unknown keys, --set overrides,
 // and the messages a user reads.
+#include <optional>
+
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
@@ -99,6 +101,41 @@ TEST(Config, TypeMessages) {
   EXPECT_EQ(error_of("inner: {gain: .nan}\n"), "w.yaml: inner.gain: must be a finite number, got .nan");
   EXPECT_EQ(error_of("seed: -1\n"), "w.yaml: seed: must be a non-negative integer, got -1");
   EXPECT_EQ(error_of("schedule: 4\n"), "w.yaml: schedule: must be a list, got 4");
+}
+
+struct WithBlock {
+  int count = 1;
+  std::optional<Inner> block;  // absent: empty, and left out of the JSON
+  template <class V>
+  void visit(V& v) {
+    v("count", count);
+    v("block", block);
+  }
+};
+
+TEST(Config, AnOptionalBlockIsThereOnlyWhenWritten) {
+  const auto absent = read_document<WithBlock>(from_string("count: 2\n", "w.yaml"));
+  EXPECT_FALSE(absent.block.has_value());
+  EXPECT_FALSE(to_json(absent).contains("block"));
+  const auto empty = read_document<WithBlock>(from_string("block: {}\n", "w.yaml"));
+  ASSERT_TRUE(empty.block.has_value());
+  EXPECT_EQ(empty.block->gain, 1.0);  // the defaults
+  EXPECT_EQ(to_json(empty)["block"]["gain"], 1.0);
+  const auto given = read_document<WithBlock>(from_string("block: {gain: 3}\n", "w.yaml"));
+  EXPECT_EQ(given.block->gain, 3.0);
+  // Its rules, validation and unknown keys hold as for any block.
+  const auto error = [](const std::string& yaml) {
+    try {
+      read_document<WithBlock>(from_string(yaml, "w.yaml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("block: {gain: -1}\n"), "w.yaml: block.gain: must be > 0, got -1");
+  EXPECT_EQ(error("block: {range: [2, 1]}\n"), "w.yaml: block.range: must be [min, max] with min <= max, got [2, 1]");
+  EXPECT_THAT(error("block: {gian: 1}\n"), HasSubstr("w.yaml: block.gian: unknown key"));
+  EXPECT_EQ(error("block: 3\n"), "w.yaml: block: must be a map, got 3");
 }
 
 TEST(Config, UnknownKeysAreErrors) {

@@ -99,5 +99,58 @@ TEST(Dwa, AWallAheadAtSpeedLeavesOnlyTurnsOrNothing) {
   }
 }
 
+TEST(Dwa, AGoalsYawAndAPathTurnTheChoiceTowardsThem) {
+  // A goal straight ahead: the default score goes straight; scored by the
+  // goal's own yaw (pointing left) alone, it turns left as hard as the
+  // window allows (2 rad/s^2 over a period: 0.133 rad/s).
+  DwaParams p;
+  const geometry::Pose2 start{0, 0, 0}, goal{1.0, 0, 1.2};
+  const auto plain = dwa_step(start, 0.3, 0, goal, {}, p);
+  p.heading_weight = p.distance_weight = 0;
+  p.goal_heading_weight = 2.0;
+  const auto aligned = dwa_step(start, 0.3, 0, goal, {}, p);
+  ASSERT_TRUE(plain && aligned);
+  EXPECT_NEAR(plain->omega, 0.0, 1e-9);
+  EXPECT_NEAR(aligned->omega, p.yaw_accel_max * p.period_s, 1e-9);
+  // A path 0.3 m to the left of a goal straight ahead: with path_weight
+  // the arc bends towards the path.
+  DwaParams q;
+  q.path_weight = 5.0;
+  const geometry::Polyline2 path({{0, 0.3}, {3, 0.3}});
+  const auto on_path = dwa_step(start, 0.3, 0, {1.5, 0, 0}, {}, q, &path);
+  const auto no_path = dwa_step(start, 0.3, 0, {1.5, 0, 0}, {}, q);
+  ASSERT_TRUE(on_path && no_path);
+  EXPECT_NEAR(no_path->omega, 0.0, 1e-9);
+  EXPECT_GT(on_path->omega, 0.05);
+}
+
+TEST(Dwa, ALongFootprintSeesWhatItsCentreCircleMisses) {
+  // An obstacle 0.45 m ahead, 0.3 m aside: clear of one 0.3 m circle at the
+  // base, touched by the front circle of a footprint 0.3 m longer.
+  DwaParams p;
+  p.robot_radius_m = 0.3;
+  const std::vector<Obstacle> map{{0.45, 0.3, 0.05}};
+  EXPECT_TRUE(dwa_step({0, 0, 0}, 0, 0, {3, 0, 0}, map, p).has_value());
+  p.footprint_offsets_m = {-0.3, 0, 0.3};
+  EXPECT_FALSE(dwa_step({0, 0, 0}, 0, 0, {3, 0, 0}, map, p).has_value());
+}
+
+TEST(Dwa, RolloutsTurnAtTheYawResponse) {
+  // A wall 0.8 m to the left of a robot moving forward: turning left at full
+  // response reaches it within the horizon; at a response of 0.2 the same
+  // commanded turns stay clear, so a sharper left turn becomes admissible
+  // and the robot is allowed nearer the goal on the left.
+  DwaParams p;
+  p.horizon_s = 3.0;
+  std::vector<Obstacle> wall;
+  for (double x = -1; x <= 3; x += 0.1) wall.push_back({x, 1.3, 0.0});
+  const geometry::Pose2 goal{1.0, 1.0, 0};
+  const auto full = dwa_step({0, 0, 0}, 0.4, 0.8, goal, wall, p);
+  p.yaw_response = 0.2;
+  const auto slipping = dwa_step({0, 0, 0}, 0.4, 0.8, goal, wall, p);
+  ASSERT_TRUE(full && slipping);
+  EXPECT_GT(slipping->omega, full->omega);
+}
+
 }  // namespace
 }  // namespace lavender::control

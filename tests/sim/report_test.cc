@@ -256,6 +256,61 @@ TEST_F(RunFiles, ResultJsonRoundTrips) {
   EXPECT_TRUE(back.trajectory.empty());
 }
 
+TEST_F(RunFiles, ACoverageRunsCorridorsAndPhasesRoundTrip) {
+  CoverageResult c;
+  c.corridors_planned = 3;
+  c.corridors_completed = 1;
+  c.turns = 1;
+  c.headland_time_s = 17.5;
+  c.failed_phase = "headland";
+  CorridorResult first;
+  first.corridor = 4;
+  first.success = true;
+  first.outcome = Outcome::kSuccess;
+  first.reason = "success";
+  first.phase = "row";
+  first.metrics.rmse_m = 0.02;
+  first.metrics.rmse_samples = 100;
+  first.entry_lateral_m = first.entry_heading_deg = std::nan("");  // the first leg has no entry
+  first.row_end_xy = {9.1, 6.5};
+  CorridorResult second = first;
+  second.leg = 1;
+  second.corridor = 5;
+  second.direction = -1;
+  second.success = false;
+  second.outcome = Outcome::kMissedEntry;
+  second.reason = "missed_entry";
+  second.phase = "headland";
+  second.entry_lateral_m = 0.031;
+  second.entry_heading_deg = -1.5;
+  second.entry_xy = {10.8, 7.8};
+  c.corridors = {first, second};
+  run.coverage = c;
+  for (std::size_t i = 0; i < run.trajectory.size(); ++i) {
+    run.trajectory[i].leg = i < 50 ? 0 : 1;
+    run.trajectory[i].phase = i < 50 ? MissionPhase::kRow : MissionPhase::kHeadland;
+  }
+  write_run_files(dir.path(), run, 1);
+  const RunResult back = read_result_json(dir / "result.json");
+  ASSERT_TRUE(back.coverage.has_value());
+  EXPECT_EQ(result_json(back).dump(), result_json(run).dump());
+  EXPECT_EQ(back.coverage->corridors[1].outcome, Outcome::kMissedEntry);
+  EXPECT_TRUE(std::isnan(back.coverage->corridors[0].entry_lateral_m));
+  EXPECT_TRUE(std::isnan(back.coverage->corridors[0].entry_xy.x()));
+  EXPECT_EQ(back.coverage->corridors[1].entry_xy, Eigen::Vector2d(10.8, 7.8));
+  // The trajectory's two columns read back too.
+  const auto samples = read_trajectory_csv(dir / "trajectory.csv");
+  ASSERT_EQ(samples.size(), run.trajectory.size());
+  EXPECT_EQ(samples[49].phase, MissionPhase::kRow);
+  EXPECT_EQ(samples[50].phase, MissionPhase::kHeadland);
+  EXPECT_EQ(samples[50].leg, 1);
+  // The tables: the summary's entry and a corridor table.
+  EXPECT_EQ(run_entry(run)["coverage"]["failed_phase"], "headland");
+  EXPECT_FALSE(run_entry(run)["coverage"].contains("corridors"));
+  EXPECT_THAT(table_markdown({run}, ""), HasSubstr("| 5 | −x | "));
+  EXPECT_THAT(table_markdown({run}, ""), HasSubstr("missed_entry (headland)"));
+}
+
 TEST_F(RunFiles, MalformedResultJsonNamesFileAndKey) {
   const auto file = dir / "result.json";
   auto expect_error = [&](const std::string& text, const std::string& message) {
@@ -287,7 +342,7 @@ TEST_F(RunFiles, MalformedResultJsonNamesFileAndKey) {
 
 TEST(Outcome, NamesReadBack) {
   for (Outcome o : {Outcome::kSuccess, Outcome::kCollision, Outcome::kTimeout, Outcome::kStuck, Outcome::kRowLost,
-                    Outcome::kEarlyEndOfRow, Outcome::kDiverged, Outcome::kError}) {
+                    Outcome::kEarlyEndOfRow, Outcome::kDiverged, Outcome::kMissedEntry, Outcome::kError}) {
     EXPECT_EQ(outcome_from_name(outcome_name(o)), o);
   }
   EXPECT_STREQ(outcome_name(Outcome::kRowLost), "row_lost");
