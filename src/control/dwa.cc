@@ -7,14 +7,19 @@
 namespace lavender::control {
 namespace {
 
-// The least distance from the footprint's circles at `pose` to any obstacle.
+// The least distance from the footprint's circles at `pose` to any obstacle,
+// or clearance_cap_m when every obstacle is farther (beyond the cap nothing
+// scores better, and nothing is inadmissible).
 double clearance_at(const geometry::Pose2& pose, const std::vector<Obstacle>& obstacles, const DwaParams& p) {
-  double least = std::numeric_limits<double>::infinity();
+  double least = p.clearance_cap_m;
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   for (const double offset : p.footprint_offsets_m) {
     const double x = pose.x + offset * c, y = pose.y + offset * s;
     for (const Obstacle& o : obstacles) {
-      least = std::min(least, std::hypot(o.x - x, o.y - y) - o.radius_m - p.robot_radius_m);
+      // Squared distances first: most obstacles are beyond the least so far.
+      const double dx = o.x - x, dy = o.y - y, reach = least + o.radius_m + p.robot_radius_m;
+      if (reach > 0 && dx * dx + dy * dy >= reach * reach) continue;
+      least = std::min(least, std::sqrt(dx * dx + dy * dy) - o.radius_m - p.robot_radius_m);
     }
   }
   return least;

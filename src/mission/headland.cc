@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numbers>
 
 namespace lavender::mission {
@@ -68,7 +67,7 @@ std::vector<control::Obstacle> map_obstacles(const field::Field& field, const Tu
 std::vector<control::Obstacle> depth_obstacles(const cv::Mat& depth_m, const control::CameraGeometry& camera,
                                                const Eigen::Isometry3d& world_from_base,
                                                const field::Terrain& terrain, const HeadlandParams& p) {
-  std::map<std::pair<long, long>, bool> cells;  // ordered: the same obstacles in the same order every time
+  std::vector<std::pair<long, long>> cells;
   if (depth_m.empty() || p.depth_range_m <= 0) return {};
   const Eigen::Isometry3d world_from_camera = world_from_base * camera.base_from_camera;
   for (int i = 0; i < depth_m.rows; i += p.depth_stride_px) {
@@ -81,15 +80,17 @@ std::vector<control::Obstacle> depth_obstacles(const cv::Mat& depth_m, const con
       const Eigen::Vector3d w = world_from_camera * Eigen::Vector3d(x, -(j + 0.5 - camera.cx) / camera.fx * x,
                                                                     z_per_depth * x);
       if (w.z() - terrain.height_at(w.x(), w.y()) < p.depth_min_height_m) continue;
-      cells[{static_cast<long>(std::floor(w.x() / p.depth_cell_m)), static_cast<long>(std::floor(w.y() / p.depth_cell_m))}] = true;
+      cells.emplace_back(static_cast<long>(std::floor(w.x() / p.depth_cell_m)),
+                         static_cast<long>(std::floor(w.y() / p.depth_cell_m)));
     }
   }
+  // Sorted: the same obstacles in the same order every time.
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   std::vector<control::Obstacle> out;
   out.reserve(cells.size());
   const double radius = p.depth_cell_m * std::numbers::sqrt2 / 2;
-  for (const auto& [cell, occupied] : cells) {
-    out.push_back({(cell.first + 0.5) * p.depth_cell_m, (cell.second + 0.5) * p.depth_cell_m, radius});
-  }
+  for (const auto& [ix, iy] : cells) out.push_back({(ix + 0.5) * p.depth_cell_m, (iy + 0.5) * p.depth_cell_m, radius});
   return out;
 }
 
@@ -152,14 +153,22 @@ HeadlandCommand HeadlandDriver::drive(const geometry::Pose2& pose, double v_now,
   const double s_goal = here.s_m + params_.lookahead_m;
   const Eigen::Vector2d goal_xy = turn_.path.point_at(s_goal), tangent = turn_.path.tangent_at(s_goal);
   const geometry::Pose2 goal{goal_xy.x(), goal_xy.y(), std::atan2(tangent.y(), tangent.x())};
-  // Only obstacles an arc could reach within the horizon matter.
-  const double reach = dwa_.v_max * dwa_.horizon_s + footprint_reach(dwa_) + dwa_.clearance_cap_m + 1.0;
+  // Only obstacles within an arc's reach and the clearance cap matter.
+  const double reach = dwa_.v_max * dwa_.horizon_s + footprint_reach(dwa_) + dwa_.clearance_cap_m;
+  const auto within = [&](const control::Obstacle& o) { return std::hypot(o.x - pose.x, o.y - pose.y) - o.radius_m < reach; };
   std::vector<control::Obstacle> near;
-  const auto keep = [&](const control::Obstacle& o) {
-    if (std::hypot(o.x - pose.x, o.y - pose.y) - o.radius_m < reach) near.push_back(o);
-  };
-  for (const auto& o : map_) keep(o);
-  for (const auto& o : seen) keep(o);
+  for (const auto& o : map_) {
+    if (within(o)) near.push_back(o);
+  }
+  const std::size_t mapped = near.size();
+  // A depth cell inside a mapped obstacle adds nothing: the map has it.
+  for (const auto& o : seen) {
+    if (!within(o)) continue;
+    const bool known = std::any_of(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(mapped), [&](const auto& m) {
+      return std::hypot(o.x - m.x, o.y - m.y) + o.radius_m <= m.radius_m + 0.05;
+    });
+    if (!known) near.push_back(o);
+  }
   const auto chosen = control::dwa_step(pose, v_now, omega_now, goal, near, dwa_, &turn_.path);
   if (!chosen) return {0.0, 0.0, false, 0.0};
   return {chosen->v, chosen->omega, true, chosen->clearance_m};

@@ -105,11 +105,12 @@ RunState start_run(const World& world, const RunPlan& plan) {
       .monitors = Monitors(p.monitors, row_length, ticks_of(p.monitors.time_limit_s, p.physics)),
       .commands = LatencyQueue(ticks_of(p.loop.latency_s, p.physics)),
       .odometry = WheelOdometry(world.robot.track_m * p.robot.wheel_separation_multiplier),
+      .mission = nullptr,  // below, once the run's state exists
+      .centerline = corridor.centerline,
       .result = named_result(plan),
       .wall_start = wall0,
   };
 
-  run.centerline = corridor.centerline;
   run.mission = start_mission(world, run);
   const geometry::Pose2 start = start_pose(corridor.centerline, p.start, start_rng);
   run.physics->set_robot_pose(start);
@@ -170,7 +171,7 @@ void actuate(RunState& run) {
   ++run.tick;
 }
 
-void record(const World& world, RunState& run) {
+void record(RunState& run) {
   enter(run, Stage::kRecord, Stage::kMonitor);
   const physics::RobotState& state = run.physics->robot_state();
   Sample s;
@@ -193,7 +194,8 @@ void record(const World& world, RunState& run) {
   }
   s.end_of_row = run.decision.end_of_row;
   if (run.mission) {
-    s.leg = static_cast<int>(run.mission->leg);
+    // The leg s and lateral are measured along: on the headland, the next one.
+    s.leg = static_cast<int>(run.mission->leg) + (run.mission->phase == MissionPhase::kHeadland ? 1 : 0);
     s.phase = run.mission->phase;
   }
   run.result.trajectory.push_back(s);
@@ -234,12 +236,12 @@ void monitor(RunState& run) {
   }
 }
 
-bool step(const World& world, RunState& run, render::View& view, perception::Segmenter& segmenter) {
+bool step(RunState& run, render::View& view, perception::Segmenter& segmenter) {
   sense(run, view);
   perceive(run, segmenter);
   decide(run);
   actuate(run);
-  record(world, run);
+  record(run);
   monitor(run);
   return !run.ended();
 }
@@ -288,7 +290,7 @@ RunResult simulate(const World& world, const RunPlan& plan, render::View& view,
                    perception::Segmenter& segmenter, const ProgressFn& progress) {
   RunState run = start_run(world, plan);
   ProgressEvery report(progress);
-  while (step(world, run, view, segmenter)) report(run);
+  while (step(run, view, segmenter)) report(run);
   return finish(std::move(run));
 }
 
@@ -309,7 +311,7 @@ RunResult simulate_recorded(const World& world, const RunPlan& plan, render::Vie
     after(Stage::kDecide);
     actuate(run);
     after(Stage::kActuate);
-    record(world, run);
+    record(run);
     after(Stage::kRecord);
     monitor(run);
     after(Stage::kMonitor);

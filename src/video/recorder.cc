@@ -10,6 +10,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "lavender/replay/overlay.h"
+#include "lavender/sim/coverage.h"
 
 namespace lavender::video {
 namespace {
@@ -27,16 +28,18 @@ const Colours kColour;
 
 int even(int n) { return n + (n & 1); }
 
-// The corridor seen from above, forward (the row's +x) up, left (+y) left.
+// The corridors seen from above, forward (the row's +x) up, left (+y) left:
+// one corridor, or a coverage run's whole route with its headlands.
 class TopView {
  public:
-  TopView(const field::Field& f, int corridor, int height) {
-    const auto& line = f.corridors.at(static_cast<std::size_t>(corridor)).centerline;
+  TopView(const field::Field& f, const std::vector<int>& corridors, double pad_x, int height) {
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (const auto& p : line.points()) {
-      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+    for (int corridor : corridors) {
+      for (const auto& p : f.corridors.at(static_cast<std::size_t>(corridor)).centerline.points()) {
+        x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+      }
     }
-    const double pad_y = std::max(f.row_pitch_m, 0.5), pad_x = 0.5;
+    const double pad_y = std::max(f.row_pitch_m, 0.5);
     x0 -= pad_x, x1 += pad_x, y0 -= pad_y, y1 += pad_y;
     ppm_ = std::min((height - 2.0 * kMargin) / (x1 - x0), (kTopWidth - 2.0 * kMargin) / (y1 - y0));
     x_top_ = x1, y_left_ = y1;
@@ -48,9 +51,11 @@ class TopView {
       cv::circle(base_, c, std::max(1, static_cast<int>(p.canopy_radius_m * ppm_)), kColour.canopy, cv::FILLED, cv::LINE_AA);
       cv::circle(base_, c, std::max(1, static_cast<int>(p.core_radius_m * ppm_)), kColour.core, cv::FILLED, cv::LINE_AA);
     }
-    std::vector<cv::Point> centre;
-    for (const auto& p : line.points()) centre.push_back(px(p));
-    cv::polylines(base_, centre, false, kColour.centerline, 1, cv::LINE_AA);
+    for (int corridor : corridors) {
+      std::vector<cv::Point> centre;
+      for (const auto& p : f.corridors.at(static_cast<std::size_t>(corridor)).centerline.points()) centre.push_back(px(p));
+      cv::polylines(base_, centre, false, kColour.centerline, 1, cv::LINE_AA);
+    }
   }
 
   cv::Point px(const Eigen::Vector2d& p) const {
@@ -91,7 +96,14 @@ class VideoRecorder final : public sim::RunRecorder {
     const cv::Size decision = replay::decision_picture_size(mask);
     const FrameSize size = video_frame_size(mask.width, mask.height);
     size_ = {size.width, size.height};
-    top_ = std::make_unique<TopView>(world.field, run.corridor, decision.height);
+    std::vector<int> corridors{run.corridor};
+    double pad_x = 0.5;
+    if (run.mission) {  // the whole route, headlands included
+      corridors.clear();
+      for (const auto& leg : run.mission->route.legs) corridors.push_back(leg.corridor);
+      pad_x = world.field.headland_m;
+    }
+    top_ = std::make_unique<TopView>(world.field, corridors, pad_x, decision.height);
     if (!writer_.open(part_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
                       run.params.loop.camera_rate_hz, size_)) {
       throw std::runtime_error(part_.string() + ": OpenCV's FFmpeg backend cannot write mp4v video");

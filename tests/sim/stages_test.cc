@@ -92,7 +92,7 @@ TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
     }
     actuate(run);
     EXPECT_EQ(run.tick, tick + 1);
-    record(*f.world, run);
+    record(run);
     EXPECT_EQ(run.result.trajectory.back().tick, run.tick);
     monitor(run);
   }
@@ -148,11 +148,11 @@ TEST(Stages, AStageOutOfOrderThrows) {
   perceive(run, *f.segmenter);
   decide(run);
   actuate(run);
-  record(*f.world, run);
+  record(run);
   EXPECT_THROW(finish(std::move(run)), std::logic_error);  // not ended
   monitor(run);
   EXPECT_EQ(run.next, Stage::kSense);
-  while (step(*f.world, run, f.view, *f.segmenter)) {
+  while (step(run, f.view, *f.segmenter)) {
   }
   EXPECT_EQ(run.next, Stage::kEnded);
   EXPECT_THROW(sense(run, f.view), std::logic_error);  // the run has ended

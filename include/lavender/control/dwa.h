@@ -79,7 +79,7 @@ struct Obstacle {
 struct DwaCommand {
   double v = 0;       // m/s
   double omega = 0;   // rad/s, positive turns left
-  double clearance_m = 0;  // the chosen arc's least distance from the footprint to an obstacle
+  double clearance_m = 0;  // the chosen arc's least distance from the footprint to an obstacle, at most clearance_cap_m
 };
 
 // The best admissible (v, omega) from the current velocities towards the

@@ -82,7 +82,9 @@ class HeadlandDriver {
   HeadlandCommand leave(const geometry::Pose2& pose);
   // Headland: the DWA towards the path point lookahead_m ahead (and its
   // direction there), the map's obstacles near the robot and `seen`
-  // (depth_obstacles) avoided; its window is around (v_now, omega_now).
+  // (depth_obstacles) avoided, less the depth cells that lie within a mapped
+  // obstacle (5 cm of slack: the map has them); its window is around
+  // (v_now, omega_now).
   HeadlandCommand drive(const geometry::Pose2& pose, double v_now, double omega_now,
                         const std::vector<control::Obstacle>& seen);
 

@@ -59,9 +59,9 @@ struct Sample {
   int cluster_first = -1, cluster_last = -1;                   // -1: no gap
   double d_px = 0;
   bool end_of_row = false;
-  // Coverage runs: the route's leg (s_m and lateral_m are along its
-  // corridor, in its driving direction; on the headland, the next leg's)
-  // and the phase.
+  // Coverage runs: the route's leg whose corridor s_m and lateral_m are
+  // measured along, in its driving direction (the one driven, or left in
+  // the leave phase; on the headland, the next one), and the phase.
   int leg = 0;
   MissionPhase phase = MissionPhase::kRow;
 };

@@ -123,11 +123,11 @@ void sense(RunState& run, render::View& view);
 void perceive(RunState& run, perception::Segmenter& segmenter);
 void decide(RunState& run);
 void actuate(RunState& run);
-void record(const World& world, RunState& run);
+void record(RunState& run);
 void monitor(RunState& run);
 
 // One tick: the six stages. Returns false once the run has ended.
-bool step(const World& world, RunState& run, render::View& view, perception::Segmenter& segmenter);
+bool step(RunState& run, render::View& view, perception::Segmenter& segmenter);
 
 // The result of an ended run: outcome, metrics, the termination event.
 // Throws std::logic_error when the run has not ended.
