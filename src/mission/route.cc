@@ -54,18 +54,25 @@ Turn plan_turn(const field::Field& field, const Leg& from, const Leg& to, const 
   const double length = from.centerline.length();
   const Eigen::Vector2d end = from.centerline.point_at(length), end_t = from.centerline.tangent_at(length);
   const Eigen::Vector2d start = to.centerline.point_at(0), start_t = to.centerline.tangent_at(0);
-  const double turn_line = std::max(h.exit_m, h.entry_offset_m + h.approach_m);
+  const double reach = footprint_reach(h.dwa);
+  // A U-turn's radius: half the distance between the corridors' ends.
+  const double wanted = h.turn_radius_m > 0 ? h.turn_radius_m : (start - end).norm() / 2;
+  // The approach shortens (to min_approach_m at least) where the headland
+  // has no room for it and the wanted radius; then the radius is capped.
+  double approach = h.approach_m;
+  const double fits = field.headland_m - reach - h.edge_margin_m - wanted - h.entry_offset_m;
+  if (approach > fits) approach = std::max(std::min(h.min_approach_m, h.approach_m), fits);
+  const double turn_line = std::max(h.exit_m, h.entry_offset_m + approach);
   const geometry::Pose2 turn_from = pose_on(end + turn_line * end_t, end_t);
   const Eigen::Vector2d handover_xy = start - h.entry_offset_m * start_t;
-  const Eigen::Vector2d approach_xy = handover_xy - h.approach_m * start_t;
+  const Eigen::Vector2d approach_xy = handover_xy - approach * start_t;
   const geometry::Pose2 turn_to = pose_on(approach_xy, start_t);
 
-  const double room = field.headland_m - turn_line - footprint_reach(h.dwa) - h.edge_margin_m;
+  const double room = field.headland_m - turn_line - reach - h.edge_margin_m;
   // The robot may slow to half its cruise speed in the turn: at its
   // reachable yaw rate (omega_max * yaw_response) that is this radius.
   const double tightest = 0.5 * h.dwa.v_max / (h.dwa.omega_max * h.dwa.yaw_response);
-  const double separation = std::hypot(turn_to.x - turn_from.x, turn_to.y - turn_from.y);
-  const double radius = h.turn_radius_m > 0 ? h.turn_radius_m : std::min(separation / 2, room);
+  const double radius = h.turn_radius_m > 0 ? h.turn_radius_m : std::min(wanted, room);
   const std::string between = "the turn from corridor " + std::to_string(from.corridor) + " to corridor " +
                               std::to_string(to.corridor);
   if (radius < tightest - 1e-9) {
@@ -73,12 +80,13 @@ Turn plan_turn(const field::Field& field, const Leg& from, const Leg& to, const 
                      " (half of dwa.v_max at dwa.omega_max x dwa.yaw_response) but the headland leaves " + metres(room) +
                      " past the turn line " +
                      metres(turn_line) + " (world rows.headland_m = " + metres(field.headland_m) +
-                     "): widen the headland or lower exit_m, approach_m, entry_offset_m or dwa.v_max");
+                     "): widen the headland or lower exit_m, min_approach_m, entry_offset_m or dwa.v_max");
   }
   const geometry::DubinsPath dubins = geometry::shortest_dubins_path(turn_from, turn_to, radius);
 
   Turn turn;
   turn.radius_m = radius;
+  turn.approach_m = approach;
   turn.word = dubins.word;
   std::vector<Eigen::Vector2d> points;
   append(points, straight(end, {turn_from.x, turn_from.y}, h.path_step_m));

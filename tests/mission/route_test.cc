@@ -129,6 +129,23 @@ TEST(Route, WaypointsOnACurvedFieldFollowItsCenterlines) {
   EXPECT_NEAR((t.path.point_at(0) - first.point_at(first.length())).norm(), 0.0, 1e-9);
 }
 
+TEST(Route, ANarrowHeadlandShortensTheApproachBeforeTheRadius) {
+  const CoverageParams p = pattern("serpentine");
+  const double reach = footprint_reach(p.headland.dwa), margin = p.headland.edge_margin_m;
+  // 4 m: the approach gives way so that the U-turn keeps its radius.
+  const Turn four = plan_route(layout(3, 10, 1.5, 4), p, "s.yaml").turns[0];
+  EXPECT_NEAR(four.radius_m, 0.75, 1e-9);
+  EXPECT_NEAR(four.approach_m, 4 - reach - margin - 0.75 - p.headland.entry_offset_m, 1e-9);
+  EXPECT_LT(four.approach_m, p.headland.approach_m);
+  // 3.3 m: the approach is at its least, and the radius takes what is left.
+  const Turn narrow = plan_route(layout(3, 10, 1.5, 3.3), p, "s.yaml").turns[0];
+  EXPECT_DOUBLE_EQ(narrow.approach_m, p.headland.min_approach_m);
+  EXPECT_NEAR(narrow.radius_m, 3.3 - (p.headland.entry_offset_m + p.headland.min_approach_m) - reach - margin, 1e-9);
+  // 5 m: everything as configured.
+  const Turn wide = plan_route(layout(3, 10, 1.5, 5), p, "s.yaml").turns[0];
+  EXPECT_DOUBLE_EQ(wide.approach_m, p.headland.approach_m);
+}
+
 TEST(Route, ATurnTooTightForTheHeadlandIsRefusedNamingTheKeys) {
   const field::Field narrow = layout(4, 10, 1.5, 2.5);
   const std::string e = error_of([&] { plan_route(narrow, pattern("serpentine"), "s.yaml"); });

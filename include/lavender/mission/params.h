@@ -20,6 +20,7 @@ struct HeadlandParams {
   double exit_m = 0.9;             // leave: straight past the row's end before the DWA takes over (the rear clears the last canopies)
   double entry_offset_m = 0.8;     // the hand-over pose lies this far before the next corridor's first plants
   double approach_m = 2.0;         // straight before the hand-over pose: the robot arrives aligned
+  double min_approach_m = 1.0;     // a narrow headland shortens the approach down to this
   double turn_radius_m = 0;        // 0: half the distance between the two corridors, capped by the headland's room
   double edge_margin_m = 0.3;      // the footprint keeps this far inside the field's edge (the terrain's border)
   double path_step_m = 0.05;       // the planned path's point spacing
@@ -58,6 +59,7 @@ struct HeadlandParams {
     v("exit_m", exit_m, config::positive());
     v("entry_offset_m", entry_offset_m, config::non_negative());
     v("approach_m", approach_m, config::positive());
+    v("min_approach_m", min_approach_m, config::positive());
     v("turn_radius_m", turn_radius_m, config::non_negative());
     v("edge_margin_m", edge_margin_m, config::non_negative());
     v("path_step_m", path_step_m, config::in_range(0.005, 0.5));

@@ -16,11 +16,14 @@
 //                     corridor's start
 //   (end)             on along the next corridor's centerline, so that the
 //                     DWA's goal stays ahead of the robot near the hand-over
-// The turn line lies where both the exit and the approach fit: max(exit_m,
-// entry_offset_m + approach_m) past the row ends. The radius is
-// headland.turn_radius_m, or half the distance between the two corridors
-// (a U-turn), capped by the room the headland leaves past the turn line
-// (headland_m - turn line - footprint radius - edge margin). A radius below
+// The radius wanted is headland.turn_radius_m, or half the distance between
+// the two corridors' ends (a U-turn). The approach is approach_m, shortened
+// (to min_approach_m at the least) where the headland has no room for it
+// and that radius: headland_m - footprint reach - edge margin - radius -
+// entry_offset_m. The turn line lies where both the exit and the approach
+// fit: max(exit_m, entry_offset_m + approach) past the row ends. The radius
+// is then capped by the room the headland leaves past the turn line
+// (headland_m - turn line - footprint reach - edge margin). A radius below
 // the tightest arc the robot drives at half its cruise speed (0.5 v_max /
 // (omega_max x yaw_response): a skid-steer reaches about half the yaw rate
 // it is commanded) is refused, and so is a path whose footprint leaves the field (the
@@ -52,6 +55,7 @@ struct Turn {
   double handover_s = 0;           // arc length of the hand-over pose
   geometry::Pose2 handover;        // the hand-over pose: on the next corridor's axis, heading into it
   double radius_m = 0;             // of the Dubins part
+  double approach_m = 0;           // the straight before the hand-over pose, as it fitted
   geometry::DubinsWord word = geometry::DubinsWord::kLSL;
 };
 
