@@ -106,8 +106,9 @@ Turn plan_turn(const field::Field& field, const Leg& from, const Leg& to, const 
   const double inset = footprint_reach(h.dwa) + h.edge_margin_m;
   const double x0 = t.origin_x_m + inset, x1 = t.origin_x_m + (t.nx - 1) * t.cell_m - inset;
   const double y0 = t.origin_y_m + inset, y1 = t.origin_y_m + (t.ny - 1) * t.cell_m - inset;
+  constexpr double kTolerance = 1e-6;  // a turn planned to fill the headland touches its border exactly
   for (const auto& p : turn.path.points()) {
-    if (p.x() < x0 || p.x() > x1 || p.y() < y0 || p.y() > y1) {
+    if (p.x() < x0 - kTolerance || p.x() > x1 + kTolerance || p.y() < y0 - kTolerance || p.y() > y1 + kTolerance) {
       throw InputError(where + ": coverage.headland: " + between + " (radius " + metres(radius) + ", " +
                        geometry::dubins_word_name(dubins.word) + ") leaves the field at (" + metres(p.x()) + ", " +
                        metres(p.y()) + "): the footprint and edge_margin_m must stay inside the terrain; widen "
