@@ -73,12 +73,14 @@ const char* stage_name(Stage stage);  // "sense", "perceive", ...
 struct Mission;  // coverage.h
 
 // Everything one run owns and changes. Made by start_run(), changed only by
-// the stages; callers read it between them.
+// the stages; callers read it between them. A coverage run's mission
+// (coverage.h) renews row_length_m, the controller, the monitors and the
+// centerline at each hand-over to the next corridor.
 struct RunState {
   // Fixed when the run starts.
   ScenarioParams params;                 // the plan's
-  int corridor = 0;                      // index into the field's corridors
-  double row_length_m = 0;               // of that corridor's centerline
+  int corridor = 0;                      // index into the field's corridors (a coverage run's first)
+  double row_length_m = 0;               // of that corridor's centerline (a coverage run's: of the current leg's)
   std::int64_t ticks_per_frame = 1;      // physics ticks per camera frame
   render::RenderOutputs outputs = render::RenderOutputs::kAll;  // what the segmenter and controller read
 
