@@ -13,9 +13,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// PNG only, by its signature: OpenCV picks a decoder by the first bytes, and
+// some of its decoders abort on damaged input (GDCM's DICOM reader asserts).
 cv::Mat read_any(const fs::path& file) {
   check_input_file(file, "PNG image");
-  cv::Mat img = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+  const std::string bytes = read_file(file);
+  static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.compare(0, sizeof kSignature - 1, kSignature) != 0) {
+    throw InputError(file.string() + ": not a PNG image (no PNG signature)");
+  }
+  const cv::Mat encoded(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+  cv::Mat img = cv::imdecode(encoded, cv::IMREAD_UNCHANGED);
   if (img.empty()) throw InputError(file.string() + ": not a readable image");
   return img;
 }

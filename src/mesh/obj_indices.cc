@@ -42,9 +42,12 @@ void check_obj_indices(std::string_view bytes, const std::string& name) {
     if (keyword == "v") ++declared[kVertex];
     if (keyword == "vt") ++declared[kTexture];
     if (keyword == "vn") ++declared[kNormal];
-    if (keyword != "f" && keyword != "l" && keyword != "p") continue;
+    // assimp reads an element by the line's first character ("l1 2" is a line).
+    if (keyword[0] != 'f' && keyword[0] != 'l' && keyword[0] != 'p') continue;
+    int corners = 0;
     for (std::string corner; words >> corner;) {
       if (corner[0] == '#') break;
+      ++corners;
       std::size_t from = 0;
       for (int kind = kVertex; kind <= kNormal && from <= corner.size(); ++kind) {
         const std::size_t slash = corner.find('/', from);
@@ -61,6 +64,8 @@ void check_obj_indices(std::string_view bytes, const std::string& name) {
         if (index > highest[kind]) highest[kind] = index, highest_line[kind] = first_line;
       }
     }
+    // A line of one vertex: assimp leaks the mesh it was building.
+    if (keyword[0] == 'l' && corners < 2) fail(first_line, "a line element needs two vertices at least");
   }
   for (int kind = kVertex; kind <= kNormal; ++kind) {
     if (highest[kind] > declared[kind]) {

@@ -346,7 +346,7 @@ TEST_F(ReplayBadInput, SizesDifferWithinAFrame) {
 TEST_F(ReplayBadInput, UnreadableFile) {
   write_depth("000000_depth.png");
   std::ofstream(dir / "000000_mask.png") << "not a png";
-  expect_bad("replay " + dir.path().string() + " --segmenter mask", "000000_mask.png: not a readable image");
+  expect_bad("replay " + dir.path().string() + " --segmenter mask", "000000_mask.png: not a PNG image");
 }
 
 TEST_F(ReplayBadInput, BadKeysAndOptions) {
