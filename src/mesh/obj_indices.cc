@@ -36,6 +36,8 @@ void check_obj_indices(std::string_view bytes, const std::string& name) {
       line += ' ';
       ++line_number;
     }
+    // assimp ends a line at a NUL byte; an OBJ file is text and has none.
+    if (line.find('\0') != std::string::npos) fail(first_line, "a NUL byte (an OBJ file is text)");
     std::istringstream words(line);
     std::string keyword;
     if (!(words >> keyword)) continue;
@@ -44,10 +46,9 @@ void check_obj_indices(std::string_view bytes, const std::string& name) {
     if (keyword == "vn") ++declared[kNormal];
     // assimp reads an element by the line's first character ("l1 2" is a line).
     if (keyword[0] != 'f' && keyword[0] != 'l' && keyword[0] != 'p') continue;
-    int corners = 0;
+    int corners = 0;  // with a vertex index that reads as a number
     for (std::string corner; words >> corner;) {
       if (corner[0] == '#') break;
-      ++corners;
       std::size_t from = 0;
       for (int kind = kVertex; kind <= kNormal && from <= corner.size(); ++kind) {
         const std::size_t slash = corner.find('/', from);
@@ -57,6 +58,7 @@ void check_obj_indices(std::string_view bytes, const std::string& name) {
         char* end = nullptr;
         const long long index = std::strtoll(text.c_str(), &end, 10);
         if (end == text.c_str()) continue;  // not a number: assimp's to reject
+        if (kind == kVertex) ++corners;
         if (index == 0) fail(first_line, std::string(kWhat[kind]) + " index 0 (indices start at 1)");
         if (index < 0 && -index > declared[kind]) {
           fail(first_line, std::string(kWhat[kind]) + " index " + text + " before the first " + kWhat[kind]);

@@ -13,8 +13,8 @@ namespace lavender::mesh {
 // an `f`, `l` or `p` element (a line starting with that letter, as assimp
 // reads it) is 0, names a vertex, texture coordinate or normal that the file
 // does not have, or (negative) counts back past the first one declared so
-// far; or when a line element has fewer than two vertices (assimp leaks
-// then too).
+// far; when a line element has fewer than two vertex indices, or a line
+// holds a NUL byte (assimp leaks on both too).
 void check_obj_indices(std::string_view bytes, const std::string& name);
 
 }  // namespace lavender::mesh

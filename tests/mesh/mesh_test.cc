@@ -183,6 +183,8 @@ TEST(LoadMesh, ObjIndicesOutOfRangeAreInputErrors) {
       {"OBJ line 7: a line element needs two vertices at least", vertices + "f 1 2 3\ng sides\nl 1\n"},
       {"OBJ line 7: a line element needs two vertices at least", vertices + "f 1 2 3\ng sides\nl1 1\n"},
       {"OBJ line 5: vertex index 9 but the file has 3", vertices + "f1 2 9\n"},
+      {"OBJ line 6: a line element needs two vertices at least", vertices + "f 1 2 3\nl 1 x\n"},
+      {"OBJ line 6: a NUL byte (an OBJ file is text)", vertices + "f 1 2 3\n" + std::string(3, '\0') + "l 1 2\n"},
   };
   for (const auto& [why, text] : cases) {
     SCOPED_TRACE(why);
