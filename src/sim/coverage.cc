@@ -13,10 +13,6 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-std::int64_t limit_ticks(const ScenarioParams& p) {
-  return static_cast<std::int64_t>(std::llround(p.monitors.time_limit_s * p.physics.rate_hz));
-}
-
 // The headland DWA within the robot's limits, one decision a camera frame.
 control::DwaParams effective_dwa(const ScenarioParams& p) {
   control::DwaParams d = p.coverage->headland.dwa;
@@ -26,6 +22,10 @@ control::DwaParams effective_dwa(const ScenarioParams& p) {
   d.yaw_accel_max = std::min(d.yaw_accel_max, p.robot.max_yaw_accel_radps2);
   d.period_s = 1.0 / p.loop.camera_rate_hz;
   return d;
+}
+
+ProgressWindow stuck_window(const MonitorParams& p, double start_t_s) {
+  return {p.stuck_window_s, p.stuck_progress_m, start_t_s};
 }
 
 Eigen::Vector2d xy_of(const RunState& run) {
@@ -74,11 +74,12 @@ void close_leg(Mission& m, const RunState& run, Outcome outcome, MissionPhase ph
 // is listed as not reached, with the phase.
 Verdict fail_outside(RunState& run, const TickReading& r, Verdict v) {
   Mission& m = *run.mission;
+  const double turn_time = r.t_s - m.result.corridors.back().t_end_s;
   m.result.failed_phase = phase_name(m.phase);
-  m.result.headland_time_s += r.t_s - m.result.corridors.back().t_end_s;
+  m.result.headland_time_s += turn_time;
   if (v.check == Check::kCollision) ++m.result.collisions;
   ++m.leg;
-  open_leg(m, run, r.t_s, r.t_s - m.result.corridors.back().t_end_s);
+  open_leg(m, run, r.t_s, turn_time);
   close_leg(m, run, v.outcome, m.phase, r.t_s);
   return v;
 }
@@ -89,8 +90,7 @@ void start_turn(RunState& run, double t_s) {
   const double reach = m.dwa.v_max * m.dwa.horizon_s + mission::footprint_reach(m.dwa) + m.dwa.clearance_cap_m + 1.0;
   m.driver.emplace(turn, mission::map_obstacles(*m.field, turn, reach), m.params.headland, m.dwa);
   m.phase = MissionPhase::kLeave;
-  m.phase_start_t_s = t_s;
-  m.progress.clear();
+  m.progress = stuck_window(run.params.monitors, t_s);
   m.blocked_since_s = -1;
   event(run, t_s, "row", "leave");
 }
@@ -107,7 +107,8 @@ void hand_over_to_row(RunState& run, double t_s) {
   const ScenarioParams& p = run.params;
   run.row_length_m = m.route.legs[m.leg].centerline.length();
   run.controller = control::RowFollower(p.controller, controller_camera(p.camera, p.perception.width, p.perception.height));
-  run.monitors = Monitors(p.monitors, run.row_length_m, limit_ticks(p), t_s);
+  // The time limit is the whole run's: the new monitors keep the old ones'.
+  run.monitors = Monitors(p.monitors, run.row_length_m, run.monitors.limit_ticks(), t_s);
   run.decision = {};
   event(run, t_s, "headland", "entry");
 }
@@ -125,8 +126,7 @@ std::optional<Verdict> monitor_turn(RunState& run, const TickReading& r) {
   }
   if (m.phase == MissionPhase::kLeave && here.s_m >= m.driver->turn().exit_s) {
     m.phase = MissionPhase::kHeadland;
-    m.phase_start_t_s = r.t_s;
-    m.progress.clear();
+    m.progress = stuck_window(run.params.monitors, r.t_s);
     run.centerline = m.route.legs[m.leg + 1].centerline;  // samples now measure towards the next corridor
     event(run, r.t_s, "leave", "headland");
   }
@@ -142,14 +142,11 @@ std::optional<Verdict> monitor_turn(RunState& run, const TickReading& r) {
       case mission::Handover::kNotYet: break;
     }
   }
-  m.progress.emplace_back(r.t_s, here.s_m);
-  const double window = run.params.monitors.stuck_window_s;
-  while (m.progress.size() > 1 && m.progress.front().first < r.t_s - window) m.progress.pop_front();
-  if (r.t_s - m.phase_start_t_s >= window && here.s_m - m.progress.front().second < run.params.monitors.stuck_progress_m) {
+  if (m.progress.stalled(r.t_s, here.s_m)) {
     return fail_outside(run, r, {Check::kStuck, Outcome::kStuck,
                                  m.blocked_since_s >= 0 ? "no admissible velocity" : "no progress along the headland path"});
   }
-  if (r.tick >= limit_ticks(run.params)) return fail_outside(run, r, {Check::kTimeLimit, Outcome::kTimeout, ""});
+  if (r.tick >= run.monitors.limit_ticks()) return fail_outside(run, r, {Check::kTimeLimit, Outcome::kTimeout, ""});
   return std::nullopt;
 }
 

@@ -5,7 +5,16 @@
 namespace lavender::sim {
 
 Monitors::Monitors(const MonitorParams& params, double row_length_m, std::int64_t limit_ticks, double start_t_s)
-    : params_(params), row_length_m_(row_length_m), limit_ticks_(limit_ticks), start_t_s_(start_t_s) {}
+    : params_(params),
+      row_length_m_(row_length_m),
+      limit_ticks_(limit_ticks),
+      progress_(params.stuck_window_s, params.stuck_progress_m, start_t_s) {}
+
+bool ProgressWindow::stalled(double t_s, double progress_m) {
+  readings_.emplace_back(t_s, progress_m);
+  while (readings_.size() > 1 && readings_.front().first < t_s - window_s_) readings_.pop_front();
+  return t_s - start_t_s_ >= window_s_ && progress_m - readings_.front().second < min_progress_m_;
+}
 
 std::optional<Verdict> Monitors::check(const TickReading& r) {
   if (!r.finite || !std::isfinite(r.s_m)) return Verdict{Check::kNonFinite, Outcome::kDiverged, "non-finite physics state"};
@@ -23,15 +32,9 @@ std::optional<Verdict> Monitors::check(const TickReading& r) {
     }
     if (row_lost(r.t_s, r.row_seen)) return Verdict{Check::kRowLost, Outcome::kRowLost, ""};
   }
-  if (stuck(r.t_s, r.s_m)) return Verdict{Check::kStuck, Outcome::kStuck, ""};
+  if (progress_.stalled(r.t_s, r.s_m)) return Verdict{Check::kStuck, Outcome::kStuck, ""};
   if (r.tick >= limit_ticks_) return Verdict{Check::kTimeLimit, Outcome::kTimeout, ""};
   return std::nullopt;
-}
-
-bool Monitors::stuck(double t_s, double s_m) {
-  progress_.emplace_back(t_s, s_m);
-  while (progress_.size() > 1 && progress_.front().first < t_s - params_.stuck_window_s) progress_.pop_front();
-  return t_s - start_t_s_ >= params_.stuck_window_s && s_m - progress_.front().second < params_.stuck_progress_m;
 }
 
 bool Monitors::row_lost(double t_s, bool row_seen) {

@@ -6,8 +6,8 @@
 namespace lavender::sim {
 namespace {
 
-// One table for both directions, so a new outcome cannot get a name that
-// does not read back.
+// One table for both directions, so a new outcome or phase cannot get a
+// name that does not read back.
 constexpr std::array<std::pair<Outcome, const char*>, 9> kNames{{
     {Outcome::kSuccess, "success"},
     {Outcome::kCollision, "collision"},
@@ -27,6 +27,23 @@ constexpr std::array<std::pair<MissionPhase, const char*>, 4> kPhases{{
     {MissionPhase::kEntry, "entry"},
 }};
 
+// Lookups both ways in one of those tables.
+template <class T, std::size_t N>
+const char* name_in(const std::array<std::pair<T, const char*>, N>& table, T value, const char* otherwise) {
+  for (const auto& [v, name] : table) {
+    if (v == value) return name;
+  }
+  return otherwise;
+}
+
+template <class T, std::size_t N>
+std::optional<T> value_in(const std::array<std::pair<T, const char*>, N>& table, std::string_view name) {
+  for (const auto& [v, n] : table) {
+    if (name == n) return v;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 double SetupTiming::total() const {
@@ -35,32 +52,9 @@ double SetupTiming::total() const {
   return sum;
 }
 
-const char* outcome_name(Outcome o) {
-  for (const auto& [outcome, name] : kNames) {
-    if (outcome == o) return name;
-  }
-  return "error";
-}
-
-std::optional<Outcome> outcome_from_name(std::string_view name) {
-  for (const auto& [outcome, n] : kNames) {
-    if (name == n) return outcome;
-  }
-  return std::nullopt;
-}
-
-const char* phase_name(MissionPhase phase) {
-  for (const auto& [p, name] : kPhases) {
-    if (p == phase) return name;
-  }
-  return "row";
-}
-
-std::optional<MissionPhase> phase_from_name(std::string_view name) {
-  for (const auto& [p, n] : kPhases) {
-    if (name == n) return p;
-  }
-  return std::nullopt;
-}
+const char* outcome_name(Outcome o) { return name_in(kNames, o, "error"); }
+std::optional<Outcome> outcome_from_name(std::string_view name) { return value_in(kNames, name); }
+const char* phase_name(MissionPhase phase) { return name_in(kPhases, phase, "row"); }
+std::optional<MissionPhase> phase_from_name(std::string_view name) { return value_in(kPhases, name); }
 
 }  // namespace lavender::sim

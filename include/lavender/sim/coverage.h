@@ -22,7 +22,6 @@
 #pragma once
 
 #include <cstddef>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -46,8 +45,7 @@ struct Mission {
   MissionPhase phase = MissionPhase::kRow;
   std::optional<mission::HeadlandDriver> driver;  // in leave and headland
   std::size_t leg_first_sample = 0;      // the current leg's first sample in the trajectory
-  double phase_start_t_s = 0;
-  std::deque<std::pair<double, double>> progress;  // (t, path progress) over the stuck window, headland phases
+  ProgressWindow progress{0, 0};         // path progress over the stuck window, from the phase's start (leave, headland)
   double blocked_since_s = -1;           // the DWA has found no admissible velocity since then; -1: it has
   CoverageResult result;
 };

@@ -56,6 +56,20 @@ struct Verdict {
   double distance_to_end_m = 0;    // kEndOfRow: row length - s
 };
 
+// The stuck check's window: stalled once a whole window has passed since
+// `start_t_s` and progress advanced less than `min_progress_m` since the
+// oldest reading at most `window_s` old. Readings come in time order.
+class ProgressWindow {
+ public:
+  ProgressWindow(double window_s, double min_progress_m, double start_t_s = 0)
+      : window_s_(window_s), min_progress_m_(min_progress_m), start_t_s_(start_t_s) {}
+  bool stalled(double t_s, double progress_m);
+
+ private:
+  double window_s_ = 0, min_progress_m_ = 0, start_t_s_ = 0;
+  std::deque<std::pair<double, double>> readings_;  // (t, progress) over the window
+};
+
 class Monitors {
  public:
   // `limit_ticks`: the tick count of params.time_limit_s at the physics rate.
@@ -65,16 +79,15 @@ class Monitors {
 
   // Readings come one a tick, in order. nullopt: the run goes on.
   std::optional<Verdict> check(const TickReading& reading);
+  std::int64_t limit_ticks() const { return limit_ticks_; }
 
  private:
-  bool stuck(double t_s, double s_m);
   bool row_lost(double t_s, bool row_seen);
 
   MonitorParams params_;
   double row_length_m_ = 0;
   std::int64_t limit_ticks_ = 0;
-  double start_t_s_ = 0;
-  std::deque<std::pair<double, double>> progress_;  // (t, s) over the stuck window
+  ProgressWindow progress_;                         // s over the stuck window
   double no_gap_since_s_ = -1;                      // -1: the latest decision had a gap
 };
 
