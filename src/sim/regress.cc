@@ -116,18 +116,23 @@ Results from_table(const fs::path& file) {
       if (end != s.c_str() + s.size()) bad(file, where + k + ": not a number: " + s);
       return v;
     };
+    // A count as an int; a fraction, an infinity or one past int's range is refused (casting it is undefined).
+    const auto whole = [&](double v, const char* k) {
+      if (!(std::abs(v) <= 1e9) || v != std::floor(v)) bad(file, where + k + ": must be a whole number, got " + std::to_string(v));
+      return static_cast<int>(v);
+    };
     if (cell("test") == "overall") {
       overall = true;
       res.rmse_mean = number("rmse_m");
       const auto rate = number("success"), succ = number("successes"), runs = number("runs");
       if (!rate || !succ || !runs) bad(file, where + "overall: success, successes and runs must be filled");
-      res.success_rate = *rate, res.successes = static_cast<int>(*succ), res.count = static_cast<int>(*runs);
+      res.success_rate = *rate, res.successes = whole(*succ, "successes"), res.count = whole(*runs, "runs");
       continue;
     }
     RunRow row;
     const auto test = number("test");
-    if (!test || *test != std::floor(*test)) bad(file, where + "test: must be a test number or 'overall'");
-    row.test = static_cast<int>(*test);
+    if (!test) bad(file, where + "test: must be a test number or 'overall'");
+    row.test = whole(*test, "test");
     if (col.count("id")) row.id = cell("id");
     if (col.count("reason")) row.reason = cell("reason");
     row.rmse = number("rmse_m");
