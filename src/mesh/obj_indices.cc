@@ -60,7 +60,7 @@ void check_obj_indices(std::string_view bytes, const std::string& name) {
         if (end == text.c_str()) continue;  // not a number: assimp's to reject
         if (kind == kVertex) ++corners;
         if (index == 0) fail(first_line, std::string(kWhat[kind]) + " index 0 (indices start at 1)");
-        if (index < 0 && -index > declared[kind]) {
+        if (index < 0 && index < -declared[kind]) {  // not -index: strtoll's LLONG_MIN has no negation
           fail(first_line, std::string(kWhat[kind]) + " index " + text + " before the first " + kWhat[kind]);
         }
         if (index > highest[kind]) highest[kind] = index, highest_line[kind] = first_line;

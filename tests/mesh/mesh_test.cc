@@ -180,6 +180,8 @@ TEST(LoadMesh, ObjIndicesOutOfRangeAreInputErrors) {
       {"OBJ line 5: normal index 2 but the file has 1", vertices + "f 1//1 2//1 3//2\n"},
       {"OBJ line 5: vertex index -4 before the first vertex", vertices + "f -1 -2 -4\n"},
       {"OBJ line 5: vertex index 0", vertices + "f 0 1 2\n"},
+      {"OBJ line 5: vertex index -99999999999999999999999 before the first vertex",
+       vertices + "f 1 -99999999999999999999999 2\n"},
       {"OBJ line 7: a line element needs two vertices at least", vertices + "f 1 2 3\ng sides\nl 1\n"},
       {"OBJ line 7: a line element needs two vertices at least", vertices + "f 1 2 3\ng sides\nl1 1\n"},
       {"OBJ line 5: vertex index 9 but the file has 3", vertices + "f1 2 9\n"},
