@@ -56,5 +56,9 @@ Rule<std::vector<double>> size_is(std::size_t n) {
   return {"must be a list of " + std::to_string(n) + " numbers",
           [n](const std::vector<double>& v) { return v.size() == n; }};
 }
+Rule<std::vector<double>> size_in_range(std::size_t lo, std::size_t hi) {
+  return {"must be a list of " + std::to_string(lo) + " to " + std::to_string(hi) + " numbers",
+          [lo, hi](const std::vector<double>& v) { return v.size() >= lo && v.size() <= hi; }};
+}
 
 }  // namespace lavender::config

@@ -128,8 +128,9 @@ void CoverageParams::validate(const config::Checker& c) const {
 }
 
 std::vector<int> corridor_order(const CoverageParams& p, int corridor_count, const std::string& where) {
-  const std::string field_has = " but the field has " + std::to_string(corridor_count) + " corridors (0 to " +
-                                std::to_string(corridor_count - 1) + ")";
+  const std::string field_has =
+      " but the field has " + std::to_string(corridor_count) +
+      (corridor_count == 1 ? std::string(" corridor (0)") : " corridors (0 to " + std::to_string(corridor_count - 1) + ")");
   std::vector<int> order;
   if (!p.corridors.empty()) {
     std::set<int> seen;
@@ -169,6 +170,12 @@ Route plan_route(const field::Field& field, const CoverageParams& params, const 
     leg.direction = i % 2 == 0 ? 1 : -1;
     const geometry::Polyline2& line = field.corridors.at(static_cast<std::size_t>(leg.corridor)).centerline;
     leg.centerline = leg.direction > 0 ? line : reversed(line);
+    // The entry metrics are taken inside the corridor, before its end.
+    if (params.entry_check_m >= leg.centerline.length()) {
+      throw InputError(where + ": coverage.entry_check_m: " + metres(params.entry_check_m) +
+                       " must lie inside each corridor, but corridor " + std::to_string(leg.corridor) + " is " +
+                       metres(leg.centerline.length()) + " long");
+    }
     route.legs.push_back(std::move(leg));
   }
   for (std::size_t i = 0; i + 1 < route.legs.size(); ++i) {

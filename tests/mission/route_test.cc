@@ -78,6 +78,18 @@ TEST(CorridorOrder, BadOrdersNameTheFileTheKeyAndTheRule) {
   EXPECT_THAT(error_of([&] { corridor_order(pattern("serpentine", 5), 4, "s.yaml"); }), HasSubstr("coverage.first"));
   EXPECT_THAT(error_of([&] { corridor_order(pattern("serpentine", 2, 3), 4, "s.yaml"); }),
               HasSubstr("coverage.count: 3 corridors from 2 run past the last one"));
+  EXPECT_THAT(error_of([&] { corridor_order(pattern("serpentine", 0, 2), 1, "s.yaml"); }),
+              HasSubstr("but the field has 1 corridor (0)"));
+}
+
+TEST(Route, EntryMetricsBeyondACorridorsEndAreRefused) {
+  const field::Field f = layout(4, 10, 1.5, 5);
+  CoverageParams p = pattern("serpentine");
+  p.entry_check_m = 10;
+  EXPECT_THAT(error_of([&] { plan_route(f, p, "s.yaml"); }),
+              HasSubstr("s.yaml: coverage.entry_check_m: 10 m must lie inside each corridor, but corridor 0 is 10 m long"));
+  p.entry_check_m = 9.5;
+  EXPECT_NO_THROW(plan_route(f, p, "s.yaml"));
 }
 
 TEST(Route, WaypointsOnAStraightFieldComeFromTheCorridorEnds) {

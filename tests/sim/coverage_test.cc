@@ -101,6 +101,11 @@ TEST(Coverage, BadRoutesStopThePlanNamingTheFileAndTheKey) {
   const auto pattern = run_lavender("run " + kSmoke + " --set coverage.pattern=spiral --out " + out.path().string());
   EXPECT_EQ(pattern.status, 2);
   EXPECT_THAT(pattern.err, HasSubstr("coverage.pattern"));
+  // A DWA without a footprint would check nothing for collisions.
+  const auto no_footprint =
+      run_lavender("run " + kSmoke + " --set coverage.headland.dwa.footprint_offsets_m=[] --out " + out.path().string());
+  EXPECT_EQ(no_footprint.status, 2);
+  EXPECT_THAT(no_footprint.err, HasSubstr("coverage.headland.dwa.footprint_offsets_m: must be a list of 1 to 16 numbers"));
   EXPECT_FALSE(std::filesystem::exists(out.path() / "summary.json"));
 }
 

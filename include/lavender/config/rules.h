@@ -25,5 +25,6 @@ Rule<int> int_in_range(int lo, int hi);          // lo <= x <= hi
 Rule<std::string> one_of(std::initializer_list<const char*> choices);
 Rule<int> int_one_of(std::initializer_list<int> choices);
 Rule<std::vector<double>> size_is(std::size_t n);
+Rule<std::vector<double>> size_in_range(std::size_t lo, std::size_t hi);  // lo to hi numbers
 
 }  // namespace lavender::config

@@ -59,7 +59,8 @@ struct DwaParams {
     v("omega_samples", omega_samples, config::int_at_least(3));
     v("yaw_response", yaw_response, config::in_range(0.05, 1.0));
     v("robot_radius_m", robot_radius_m, config::positive());
-    v("footprint_offsets_m", footprint_offsets_m);
+    // At least one circle, or nothing is checked; each costs a clearance query per rollout point.
+    v("footprint_offsets_m", footprint_offsets_m, config::size_in_range(1, 16));
     v("min_clearance_m", min_clearance_m, config::non_negative());
     v("clearance_cap_m", clearance_cap_m, config::positive());
     v("heading_weight", heading_weight, config::non_negative());
