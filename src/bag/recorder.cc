@@ -88,7 +88,8 @@ class BagRecorder final : public sim::RunRecorder {
         bag_->image(topics_.labels, t, run.frame.label, "mono8", frame::kOptical);
         return;
       case sim::Stage::kPerceive:
-        if (run.camera_tick) bag_->image(topics_.mask, t, run.mask * 255, "mono8", frame::kOptical);
+        // A coverage run has no mask on the headland (nothing segments there).
+        if (run.camera_tick && !run.mask.empty()) bag_->image(topics_.mask, t, run.mask * 255, "mono8", frame::kOptical);
         return;
       case sim::Stage::kDecide:
         if (run.camera_tick) bag_->twist(topics_.cmd_vel, t, run.decision.command.v, run.decision.command.omega);

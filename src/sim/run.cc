@@ -135,6 +135,13 @@ void sense(RunState& run, render::View& view) {
 void perceive(RunState& run, perception::Segmenter& segmenter) {
   enter(run, Stage::kPerceive, Stage::kDecide);
   if (!run.camera_tick) return;
+  // Off the rows nothing reads a mask: the headland is driven on the map and
+  // the depth image. Segmenters keep no state between frames, so skipping
+  // these changes no later mask.
+  if (mission_drives(run)) {
+    run.mask.release();
+    return;
+  }
   Stopwatch w(run.result.timing.segment_s);
   const perception::Frame in{run.frame.rgb, run.frame.depth_m, run.frame.label, {}};
   run.mask = resized_nearest(segmenter.segment(in), run.params.perception.width, run.params.perception.height);

@@ -12,7 +12,11 @@ add_test(NAME bag_record_smoke
 add_test(NAME bag_record_short
          COMMAND ${bag_check} record $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/short --set monitors.time_limit_s=1.5)
-set_tests_properties(bag_record_smoke bag_record_short PROPERTIES TIMEOUT 600 ENVIRONMENT ${bag_env})
+# A coverage run (one turn): masks only on the frames in the rows.
+add_test(NAME bag_record_coverage
+         COMMAND ${bag_check} record $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/coverage_smoke.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/coverage --set coverage.count=2)
+set_tests_properties(bag_record_smoke bag_record_short bag_record_coverage PROPERTIES TIMEOUT 600 ENVIRONMENT ${bag_env})
 set_tests_properties(bag_record_short PROPERTIES FIXTURES_SETUP bag_short)
 
 # Bad bags exit 2, naming the file and the topic or the reason.

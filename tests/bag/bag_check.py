@@ -8,7 +8,8 @@ modules those are).
       topics and types, one image, camera_info, mask and /cmd_vel per frame,
       increasing stamps, camera_info equal to the camera model, the tf chain;
       then replays it with the recorded masks and compares, frame by frame,
-      the commands with /cmd_vel.
+      the commands with /cmd_vel. A coverage run's bag has masks only on
+      the frames in the rows: on the headland nothing segments.
   bag_check.py bad KIND LAVENDER BAG WORK
       derives a bad bag of KIND (missing-topic, wrong-encoding, truncated,
       not-a-bag, no-pairs) from BAG and checks that replay exits 2 naming
@@ -80,7 +81,30 @@ def replay_json(lavender, source, extra):
     return [json.loads(line) for line in r.stdout.splitlines()]
 
 
+def headland_intervals(events):
+    """(start, end) of each turn: from leaving a row to entering the next."""
+    left = [e["t_s"] for e in events if e["type"] == "handover" and e["from"] == "row"]
+    entered = [e["t_s"] for e in events if e["type"] == "handover" and e["to"] == "entry"]
+    return list(zip(left, entered))
+
+
+def check_masks(bag_file, stamps, events, period_ns):
+    """A coverage bag: a mask on every frame in the rows, none on the headland."""
+    turns = [(round(a * 1e9), round(b * 1e9)) for a, b in headland_intervals(events)]
+    check(turns, "%s: a coverage run without a turn" % bag_file)
+    masks = set(stamps.get(MASK, []))
+    check(masks <= set(stamps[RGB]), "%s: masks at stamps without a frame" % bag_file)
+    for s in stamps[RGB]:
+        inside = any(a + period_ns < s < b - period_ns for a, b in turns)
+        outside = all(s < a - period_ns or s > b + period_ns for a, b in turns)
+        if inside:
+            check(s not in masks, "%s: a mask on the headland at %d ns" % (bag_file, s))
+        elif outside:
+            check(s in masks, "%s: no mask in a row at %d ns" % (bag_file, s))
+
+
 def check_bag(bag_file, result, events):
+    coverage = "coverage" in result
     frames = result["timing"]["frames"]
     camera = result["config_used"]["camera"]
     every = result["config_used"]["loop"]["trajectory_every_ticks"]
@@ -90,7 +114,7 @@ def check_bag(bag_file, result, events):
         check(topic in info, "%s: topic %s missing" % (bag_file, topic))
         if topic in info:
             check(info[topic].msg_type == type_, "%s: %s is %s" % (bag_file, topic, info[topic].msg_type))
-    for topic in (RGB, DEPTH, INFO, LABELS, MASK, CMD):
+    for topic in (RGB, DEPTH, INFO, LABELS, CMD) + (() if coverage else (MASK,)):
         n = bag.get_message_count(topic)
         check(n == frames, "%s: %d messages on %s, %d frames" % (bag_file, n, topic, frames))
     check(bag.get_message_count("/tf_static") == 1, "one /tf_static")
@@ -107,10 +131,13 @@ def check_bag(bag_file, result, events):
             check(msg.header.frame_id == "camera_color_optical_frame", "%s frame %s" % (topic, msg.header.frame_id))
         if topic == INFO:
             k = msg
+    period_ns = round(1e9 / result["config_used"]["loop"]["camera_rate_hz"])
     for topic, s in stamps.items():
         check(all(a < b for a, b in zip(s, s[1:])), "%s: stamps not increasing" % topic)
-        check(s == stamps[RGB], "%s: stamps differ from %s" % (topic, RGB))
-    period_ns = round(1e9 / result["config_used"]["loop"]["camera_rate_hz"])
+        if not (coverage and topic == MASK):
+            check(s == stamps[RGB], "%s: stamps differ from %s" % (topic, RGB))
+    if coverage:
+        check_masks(bag_file, stamps, events, period_ns)
     check(stamps[RGB][0] == 0 and abs(stamps[RGB][1] - period_ns) <= 1, "first stamps %s" % stamps[RGB][:2])
 
     # camera_info: the renderer's pinhole (render/camera.h) with ROS's pixel
@@ -147,8 +174,10 @@ def check_bag(bag_file, result, events):
     check(len(odom) == len(truth) and odom[0].header.frame_id == "odom" and truth[0].header.frame_id == "world",
           "odometry frames")
     check(abs(odom[0].pose.pose.position.x) < 0.05, "odom starts at the start pose: %s" % odom[0].pose.pose.position)
-    # Wheel odometry drifts: at the end it is near the true pose seen from
-    # the start pose, but not on it.
+    # Wheel odometry drifts: at the end of a row it is near the true pose
+    # seen from the start pose, but not on it. A headland turn's slip (a
+    # skid-steer reaches about half the yaw its wheels say) takes it metres
+    # off, as it would a real one's.
     start = next(e for e in events if e["type"] == "start")
     p = truth[-1].pose.pose.position
     c, s = math.cos(start["yaw"]), math.sin(start["yaw"])
@@ -156,7 +185,7 @@ def check_bag(bag_file, result, events):
     true_in_odom = (c * dx + s * dy, -s * dx + c * dy)
     o = odom[-1].pose.pose.position
     drift = math.hypot(o.x - true_in_odom[0], o.y - true_in_odom[1])
-    check(1e-6 < drift < 0.5, "odometry drift at the end %.6f m (odom %s, truth from the start %s)" %
+    check(1e-6 < drift < (math.inf if coverage else 0.5), "odometry drift at the end %.6f m (odom %s, truth from the start %s)" %
           (drift, (o.x, o.y), true_in_odom))
     print("odometry drift at the end: %.4f m over %.2f m" % (drift, math.hypot(*true_in_odom)))
     dt = (odom[1].header.stamp - odom[0].header.stamp).to_sec()
@@ -181,6 +210,11 @@ def cmd_record(lavender, scenario, out, sets):
         with open(os.path.join(os.path.dirname(bag_file), "events.jsonl")) as f:
             events = [json.loads(line) for line in f]
         commands = check_bag(bag_file, result, events)
+        if "coverage" in result:
+            # The headland's commands are the DWA's, which a replay of the
+            # recorded frames does not run.
+            print("%s: %d frames (coverage: no replay)" % (bag_file, len(commands)))
+            continue
         replayed = replay_json(lavender, bag_file, ["--segmenter", "mask", "--mask-topic", MASK])
         check(len(replayed) == len(commands), "replay: %d frames, bag: %d commands" % (len(replayed), len(commands)))
         differ = [i for i, (j, c) in enumerate(zip(replayed, commands)) if (j["v"], j["omega"]) != c]

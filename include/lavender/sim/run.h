@@ -3,7 +3,8 @@
 // plain call on the run's state (docs/architecture.md):
 //
 //   sense     render RGB-D + labels from the robot's camera      (camera ticks)
-//   perceive  segment the frame into a crop mask                 (camera ticks)
+//   perceive  segment the frame into a crop mask                 (camera ticks
+//             in the rows)
 //   decide    the controller's decision; its command is queued   (camera ticks)
 //             for the latency (latency_queue.h)
 //   actuate   the command due now in force, one physics step
@@ -99,7 +100,7 @@ struct RunState {
   Stage next = Stage::kSense;            // the stage due
   bool camera_tick = false;              // this tick takes a frame (set by sense)
   render::RgbdFrame frame{};             // the latest frame (sense)
-  cv::Mat mask{};                        // its crop mask at perception size (perceive)
+  cv::Mat mask{};                        // its crop mask at perception size (perceive); empty where a mission drives
   control::Decision decision{};          // the latest decision, held between frames (decide)
   physics::DriveCommand in_force{};      // the command the wheels follow (actuate)
   std::optional<Verdict> verdict{};      // how the run ended, once it has (monitor)
