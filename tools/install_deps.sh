@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libbullet-dev                      # physics
   libassimp-dev                      # meshes
-  liburdfdom-dev                     # robot description
+  liburdfdom-dev libtinyxml-dev      # robot description; its XML parser (joints checked first)
   libegl-dev libgl-dev libepoxy-dev  # EGL + OpenGL headers and loader
   libegl-mesa0 libgl1-mesa-dri       # Mesa's EGL and llvmpipe (no GPU needed)
   libopencv-dev                      # images; run videos (videoio, FFmpeg backend)

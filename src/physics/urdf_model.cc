@@ -12,6 +12,7 @@
 #include "lavender/common/error.h"
 #include "lavender/config/visit.h"
 #include "lavender/io/files.h"
+#include "urdf_joint_graph.h"
 
 namespace lavender::physics {
 
@@ -236,6 +237,7 @@ Eigen::Isometry3d RobotModel::base_from_link(int link) const {
 RobotModel load_urdf(const fs::path& file, const UrdfOptions& options) {
   const std::string xml = expand_optenv(file, io::read_file(file, "URDF file"));
 
+  detail::check_joint_graph(xml, file);
   std::vector<std::string> messages;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_quietly(xml, messages);
   if (!urdf_model) {

@@ -397,7 +397,7 @@ RunResult parse_result_json(const std::string& text, const std::filesystem::path
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double
     throw InputError(file.string() + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) throw InputError(file.string() + ": must hold a JSON object");

@@ -80,7 +80,7 @@ ShardManifest read_shard_json(const fs::path& file) {
   json j;
   try {
     j = json::parse(io::read_file(file, "shard.json"));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double
     throw InputError(file.string() + ": not valid JSON: " + e.what());
   }
   ShardManifest m;

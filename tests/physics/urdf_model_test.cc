@@ -143,6 +143,20 @@ TEST_F(BadUrdf, ClosedChainIsRefused) {
                   AllOf(HasSubstr("loop.urdf"), HasSubstr("link \"r\" already has parent joint"))));
 }
 
+TEST_F(BadUrdf, JointsThatLoopAreRefusedBeforeUrdfdomBuildsThem) {
+  // A link its own parent, and two links each other's: urdfdom's tree of
+  // shared pointers would keep the loop alive (urdf_fuzz found the leak).
+  const std::string self = "<joint name=\"self\" type=\"fixed\"><parent link=\"l\"/><child link=\"l\"/></joint>";
+  EXPECT_THAT([&] { load_urdf(write("self.urdf", base() + wheel("l", 0.2) + wheel("r", -0.2) + self)); },
+              ::testing::ThrowsMessage<InputError>(AllOf(
+                  HasSubstr("self.urdf: joint \"self\": link \"l\" is its own ancestor: a robot's links must form a tree"))));
+  const std::string a = "<link name=\"a\"/><link name=\"b\"/>"
+                        "<joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+                        "<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>";
+  EXPECT_THAT([&] { load_urdf(write("pair.urdf", base() + wheel("l", 0.2) + wheel("r", -0.2) + a)); },
+              ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr("pair.urdf: joint \""), HasSubstr("is its own ancestor"))));
+}
+
 TEST_F(BadUrdf, UnexpandedXacro) {
   const fs::path file = write("xacro.urdf", base() + "<link name=\"x\"><visual><origin xyz=\"$(arg x) 0 0\"/>"
                                                      "<geometry><box size=\"1 1 1\"/></geometry></visual></link>");

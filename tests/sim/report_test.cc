@@ -324,6 +324,7 @@ TEST_F(RunFiles, MalformedResultJsonNamesFileAndKey) {
     }
   };
   expect_error("{", "not valid JSON");
+  expect_error("{\"sim_seconds\": 1e999999}", "not valid JSON");  // beyond a double
   expect_error("[]", "must hold a JSON object");
   auto j = result_json(run);
   j["metrics"].erase("rmse_m");

@@ -95,6 +95,9 @@ TEST(Shard, AShardJsonThatIsWrongNamesTheKey) {
   refused(split, "shard: must be K/N");
   std::ofstream(dir / "shard.json", std::ios::trunc) << "{ not json";
   EXPECT_THAT([&] { read_shard_json(dir / "shard.json"); }, ThrowsMessage<InputError>(HasSubstr("not valid JSON")));
+  // A number beyond a double (found by tests/fuzz/): nlohmann's out_of_range, not a parse_error.
+  std::ofstream(dir / "shard.json", std::ios::trunc) << "{\"plan_hash\": 555555555555e555755555554}";
+  EXPECT_THAT([&] { read_shard_json(dir / "shard.json"); }, ThrowsMessage<InputError>(HasSubstr("not valid JSON")));
 }
 
 }  // namespace
