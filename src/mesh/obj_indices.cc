@@ -1,12 +1,36 @@
 #include "obj_indices.h"
 
 #include <array>
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "lavender/common/error.h"
 
 namespace lavender::mesh {
+namespace {
+
+// The coordinates of a `v` or `vt` line counted as assimp counts them: a
+// word is one when it starts with a digit or a sign, or with nan or inf.
+// Returns -1 when a counted word is not wholly a finite number.
+int coordinate_count(std::istringstream& words) {
+  int count = 0;
+  for (std::string word; words >> word;) {
+    if (word[0] == '#') break;
+    const unsigned char c = static_cast<unsigned char>(word[0]);
+    std::string lower;
+    for (char ch : word.substr(0, 3)) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (!std::isdigit(c) && c != '-' && c != '+' && lower != "nan" && lower != "inf") continue;
+    char* end = nullptr;
+    const double x = std::strtod(word.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(x)) return -1;
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace
 
 void check_obj_indices(std::string_view bytes, const std::string& name) {
   enum Kind { kVertex, kTexture, kNormal };
@@ -41,8 +65,22 @@ void check_obj_indices(std::string_view bytes, const std::string& name) {
     std::istringstream words(line);
     std::string keyword;
     if (!(words >> keyword)) continue;
-    if (keyword == "v") ++declared[kVertex];
-    if (keyword == "vt") ++declared[kTexture];
+    // assimp throws mid-import on another count of coordinates, leaking.
+    if (keyword == "v") {
+      const int n = coordinate_count(words);
+      if (n != 3 && n != 4 && n != 6 && n != 7) {
+        fail(first_line, "a vertex needs 3, 4, 6 or 7 finite numbers (x y z [w] [r g b]), each starting with a digit "
+                         "or a sign");
+      }
+      ++declared[kVertex];
+    }
+    if (keyword == "vt") {
+      const int n = coordinate_count(words);
+      if (n != 2 && n != 3) {
+        fail(first_line, "a texture coordinate needs 2 or 3 finite numbers, each starting with a digit or a sign");
+      }
+      ++declared[kTexture];
+    }
     if (keyword == "vn") ++declared[kNormal];
     // assimp reads an element by the line's first character ("l1 2" is a line).
     if (keyword[0] != 'f' && keyword[0] != 'l' && keyword[0] != 'p') continue;

@@ -187,6 +187,11 @@ TEST(LoadMesh, ObjIndicesOutOfRangeAreInputErrors) {
       {"OBJ line 5: vertex index 9 but the file has 3", vertices + "f1 2 9\n"},
       {"OBJ line 6: a line element needs two vertices at least", vertices + "f 1 2 3\nl 1 x\n"},
       {"OBJ line 6: a NUL byte (an OBJ file is text)", vertices + "f 1 2 3\n" + std::string(3, '\0') + "l 1 2\n"},
+      // assimp counts ".5" as no number: two coordinates, and it throws.
+      {"OBJ line 5: a vertex needs 3, 4, 6 or 7 finite numbers", vertices + "v .5 1 1\nf 1 2 3\ng s\nf -1 -2 -3\n"},
+      {"OBJ line 5: a vertex needs 3, 4, 6 or 7", vertices + "v 1 1\nf 1 2 3\n"},
+      {"OBJ line 5: a vertex needs 3, 4, 6 or 7", vertices + "v 1 nan 1\nf 1 2 3\n"},
+      {"OBJ line 5: a texture coordinate needs 2 or 3", vertices + "vt 0.5\nf 1/1 2/1 3/1\n"},
   };
   for (const auto& [why, text] : cases) {
     SCOPED_TRACE(why);
@@ -199,7 +204,8 @@ TEST(LoadMesh, ObjIndicesOutOfRangeAreInputErrors) {
       EXPECT_NE(std::string(e.what()).find(file.string() + ": " + why), std::string::npos) << e.what();
     }
   }
-  std::ofstream(dir / "good.obj", std::ios::trunc) << vertices + "f 1//1 -2//1 3//-1\n";
+  std::ofstream(dir / "good.obj", std::ios::trunc)
+      << vertices + "v 1 1 0 1 # a comment\nv -1e-3 +1 0 0.5 0.5 0.5\nvt 0 1\nf 1/1/1 -2//1 3//-1\n";
   EXPECT_EQ(load_mesh(dir / "good.obj").triangle_count(), 1u);
 }
 
