@@ -1,7 +1,6 @@
 #include "urdf_joint_graph.h"
 
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -32,21 +31,38 @@ void check_joint_graph(const std::string& xml, const std::filesystem::path& file
     parents.emplace(c, Edge{name != nullptr ? name : "", p});
   }
 
-  // From each joint, up through every parent: reaching its own child again
-  // closes a loop. Each walk visits a link at most once.
-  for (const auto& [child, edge] : parents) {
-    std::set<std::string> seen;
-    std::vector<std::string> todo{edge.parent};
-    while (!todo.empty()) {
-      const std::string link = todo.back();
-      todo.pop_back();
-      if (link == child) {
-        throw InputError(file.string() + ": joint \"" + edge.joint + "\": link \"" + child +
+  // Depth first up the parents, once over every link: meeting a link still
+  // on the path closes a loop through the joint that led to it.
+  enum class Mark { kOnPath, kDone };
+  std::map<std::string, Mark> marks;
+  struct Step {
+    std::string link;
+    std::multimap<std::string, Edge>::const_iterator next, end;
+  };
+  for (const auto& [start, unused] : parents) {
+    if (marks.count(start) != 0) continue;
+    std::vector<Step> path;
+    auto enter = [&](const std::string& link) {
+      marks[link] = Mark::kOnPath;
+      const auto [first, last] = parents.equal_range(link);
+      path.push_back({link, first, last});
+    };
+    enter(start);
+    while (!path.empty()) {
+      Step& top = path.back();
+      if (top.next == top.end) {
+        marks[top.link] = Mark::kDone;
+        path.pop_back();
+        continue;
+      }
+      const Edge& edge = (top.next++)->second;
+      const auto mark = marks.find(edge.parent);
+      if (mark == marks.end()) {
+        enter(edge.parent);
+      } else if (mark->second == Mark::kOnPath) {
+        throw InputError(file.string() + ": joint \"" + edge.joint + "\": link \"" + edge.parent +
                          "\" is its own ancestor: a robot's links must form a tree");
       }
-      if (!seen.insert(link).second) continue;
-      const auto [first, last] = parents.equal_range(link);
-      for (auto it = first; it != last; ++it) todo.push_back(it->second.parent);
     }
   }
 }
