@@ -171,6 +171,9 @@ class Checker {
 
   // ascii: each instance is one line of numbers; a list is its length, then its items.
   void read_ascii_body() {
+    // assimp ends the body at a NUL byte, and then reads fewer elements than
+    // counted (it leaks on that); an ascii body is text and has none.
+    if (bytes_.find('\0', at_) != std::string_view::npos) fail("a NUL byte in the ascii body (it is text)");
     for (std::size_t ei = 0; ei < elements_.size(); ++ei) {
       const Element& e = elements_[ei];
       for (long long k = 0; k < e.count; ++k) {
@@ -183,7 +186,7 @@ class Checker {
           const std::string& s = w[t++];
           char* end = nullptr;
           const double v = type.integer ? static_cast<double>(std::strtoll(s.c_str(), &end, 10)) : std::strtod(s.c_str(), &end);
-          if (end == s.c_str() || *end != '\0') fail(e.name + " " + std::to_string(k) + ": not a number: " + s);
+          if (end == s.c_str() || end != s.c_str() + s.size()) fail(e.name + " " + std::to_string(k) + ": not a number: " + s);
           return v;
         };
         for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {

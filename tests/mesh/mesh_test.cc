@@ -129,6 +129,8 @@ TEST(LoadMesh, MalformedPlyLayoutsAreInputErrors) {
       {"vertex index 3 outside 0..2", header + faces + vertices + "3 0 1 3\n"},
       {"the file ends before it", header + faces + vertices},
       {"too few values", header + faces + "0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      // assimp would end the body at the NUL and leak (found by tests/fuzz/).
+      {"a NUL byte in the ascii body", header + faces + "0 0" + std::string(1, '\0') + "x 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
       {"face needs exactly one vertex_indices list", header + "element face 1\nproperty uchar flags\nend_header\n" + vertices + "1\n"},
       {"the file ends inside it", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
                                   "property float y\nproperty float z\nend_header\n" + std::string(20, '\0')},
@@ -165,10 +167,11 @@ TEST(LoadMesh, FacesLeftWithNoDistinctVertexAreInputErrors) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find((dir / "nul.ply").string()), std::string::npos) << e.what();
   }
-  // The fuzzer's own input, byte for byte.
+  // The fuzzer's own input, byte for byte: its NUL byte is now refused
+  // before assimp reads it (a later finding leaked on the same NUL).
   const fs::path found = fs::path(LAVENDER_SOURCE_DIR) / "tests/fuzz/corpus/mesh/found_degenerate_face.ply";
   EXPECT_THAT([&] { load_mesh(found); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("a face has no distinct vertex")));
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("a NUL byte in the ascii body")));
 }
 
 // Indices assimp's OBJ importer rejects only after leaking (found by tests/fuzz/).
