@@ -37,6 +37,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the files a run reads (io/files.h)
 
 include(cmake/lavender.cmake)
 

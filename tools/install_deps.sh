@@ -21,6 +21,7 @@ packages=(
   libtorch-dev                       # segmentation network
   libopenblas-dev                    # fast BLAS for libtorch (see below)
   libyaml-cpp-dev                    # configuration
+  libssl-dev                         # SHA-256 of the files a run reads (libcrypto)
   nlohmann-json3-dev                 # JSON output
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks

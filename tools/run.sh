@@ -5,4 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install_deps.sh
 tools/build.sh
-exec build/src/app/lavender run "$@"
+# The main job replaces its earlier results (results/<scenario>/), unless the
+# arguments say what to do with them.
+case " $* " in
+  *" --resume "* | *" --replace "*) exec build/src/app/lavender run "$@" ;;
+  *) exec build/src/app/lavender run "$@" --replace ;;
+esac

@@ -6,7 +6,7 @@
 # command that re-runs them.
 #
 #   shard K  -> OUT/shards/K        merged result -> OUT
-#   Slurm logs -> OUT/slurm/
+#   Slurm logs -> OUT/shards/slurm/ (beside the shards: OUT itself holds only what the merge writes)
 set -euo pipefail
 
 usage() {
@@ -99,13 +99,13 @@ command -v sbatch >/dev/null || die "sbatch not found: is this a Slurm submit ho
 if [ -d "$out/shards" ]; then
   for d in "$out/shards"/*; do
     k=${d##*/}
-    if [[ -d $d && ! ( $k =~ ^[1-9][0-9]*$ && $k -le $shards ) ]]; then
+    if [[ -d $d && $k != slurm && ! ( $k =~ ^[1-9][0-9]*$ && $k -le $shards ) ]]; then
       echo "slurm_submit: warning: $d is not one of this submission's $shards shards; the merge leaves it out" >&2
     fi
   done
 fi
 # Slurm does not create the folders of its log files.
-mkdir -p "$out/shards" "$out/slurm"
+mkdir -p "$out/shards/slurm"
 
 common=(--parsable --job-name="lavender-$name")
 [ -z "$partition" ] || common+=(--partition="$partition")
@@ -116,7 +116,7 @@ q() { [ $# -eq 0 ] || printf '%q ' "$@"; }
 outq=$(printf '%q' "$out")
 
 array_out=$(sbatch "${common[@]}" --array="0-$((shards - 1))" --cpus-per-task="$cpus" \
-  --output="$out/slurm/array_%A_%a.out" <<BATCH
+  --output="$out/shards/slurm/array_%A_%a.out" <<BATCH
 #!/usr/bin/env bash
 set -euo pipefail
 k=\$((SLURM_ARRAY_TASK_ID + 1))
@@ -130,7 +130,7 @@ array_id=${array_out%%;*}
 # is reported as missing runs (exit 1, with the re-run command) and a stale
 # folder from an earlier submission with more shards is left out.
 merge_out=$(sbatch "${common[@]}" --job-name="lavender-$name-merge" --cpus-per-task=1 \
-  --dependency="afterany:$array_id" --output="$out/slurm/merge_%j.out" <<BATCH
+  --dependency="afterany:$array_id" --output="$out/shards/slurm/merge_%j.out" <<BATCH
 #!/usr/bin/env bash
 set -euo pipefail
 shards=()
@@ -139,7 +139,7 @@ for k in \$(seq 1 $shards); do
   if [ -d "\$d" ]; then shards+=("\$d"); else echo "merge: shard \$k wrote nothing (\$d)" >&2; fi
 done
 [ \${#shards[@]} -gt 0 ] || { echo "merge: no shard folder under $outq/shards" >&2; exit 1; }
-exec $(q "$program") merge "\${shards[@]}" --out $outq
+exec $(q "$program") merge "\${shards[@]}" --out $outq --replace
 BATCH
 ) || { echo "slurm_submit: sbatch refused the merge job; cancelling the array $array_id" >&2
        scancel "$array_id" || true; exit 1; }
@@ -149,7 +149,7 @@ cat <<EOF_REPORT
 slurm_submit: $name: $shards shards x $cpus CPU(s)
   shard array: $array_id (task T runs shard T+1, writes $out/shards/T+1)
   merge job:   $merge_id (after the array ends, writes $out)
-  Slurm logs:  $out/slurm/array_${array_id}_T.out, $out/slurm/merge_${merge_id}.out
+  Slurm logs:  $out/shards/slurm/array_${array_id}_T.out, $out/shards/slurm/merge_${merge_id}.out
   watch:       squeue -j $array_id,$merge_id    scontrol show job $merge_id
 EOF_REPORT
 echo "$array_id $merge_id"

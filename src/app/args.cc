@@ -99,7 +99,8 @@ std::string ArgParser::help() const {
 
 std::optional<Args> ArgParser::parse(const std::vector<std::string>& argv) const {
   Args args;
-  const std::string who = "lavender " + command_;
+  // main() puts "lavender: " before every message: the command's name follows it.
+  const std::string& who = command_;
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -124,6 +125,8 @@ std::optional<Args> ArgParser::parse(const std::vector<std::string>& argv) const
         if (i + 1 >= argv.size()) throw InputError(who + ": " + name + " needs a value " + spec->metavar);
         inline_value = argv[++i];
       }
+      // An empty value would read as "not given" and quietly become the default.
+      if (inline_value->empty()) throw InputError(who + ": " + name + ": needs a value " + spec->metavar + ", got an empty one");
       auto& list = args.values_[name];
       if (spec->kind == Spec::kOnce && !list.empty()) {
         throw InputError(who + ": " + name + " given more than once");
@@ -142,6 +145,16 @@ std::optional<Args> ArgParser::parse(const std::vector<std::string>& argv) const
     throw InputError(who + ": unexpected argument " + args.positional_[positionals_.size()]);
   }
   return args;
+}
+
+std::vector<std::string> world_spec_sets(const std::vector<std::string>& sets, const std::string& command) {
+  for (const std::string& s : sets) {
+    if (s.rfind("world.", 0) == 0) {
+      throw InputError("--set " + s + ": lavender " + command +
+                       " takes the world spec's own keys, without 'world.' (scenarios name them so): --set " + s.substr(6));
+    }
+  }
+  return sets;
 }
 
 }  // namespace lavender::app

@@ -57,4 +57,8 @@ class ArgParser {
   bool variadic_ = false;  // the last positional takes any number >= 1
 };
 
+// The --set values of a command that takes world-spec keys (rows.count=3),
+// refusing scenario-style ones (world.rows.count=3) with the form to use.
+std::vector<std::string> world_spec_sets(const std::vector<std::string>& sets, const std::string& command);
+
 }  // namespace lavender::app

@@ -13,6 +13,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "lavender/common/error.h"
 #include "lavender/common/rng.h"
 #include "lavender/config/search_path.h"
@@ -181,6 +182,7 @@ int cmd_dataset(const Argv& argv) {
           .option("--out", "DIR", "output folder (required)")
           .option("--frames-per-field", "N", "frames from each generated field (default 20)")
           .option("--lighting", "LIST", "lighting kinds to draw from, comma-separated (default nominal,low_sun,overcast,passing_clouds)")
+          .flag(io::kReplaceFlag, kReplaceHelp)
           .parse(argv);
   if (!args) return kExitOk;
   std::vector<std::string> worlds;
@@ -201,17 +203,24 @@ int cmd_dataset(const Argv& argv) {
   std::vector<std::string> lightings;
   {
     std::stringstream in(args->value_or("--lighting", "nominal,low_sun,overcast,passing_clouds"));
+    const std::string list = in.str();
     for (std::string k; std::getline(in, k, ',');) {
       if (std::find(kLightings.begin(), kLightings.end(), k) == kLightings.end()) {
-        throw InputError("--lighting: must list nominal, low_sun, overcast or passing_clouds, got " + k);
+        throw InputError("--lighting: must list nominal, low_sun, overcast or passing_clouds, got " +
+                         (k.empty() ? "an empty name in \"" + list + "\"" : k));
       }
       lightings.push_back(k);
+    }
+    // "a," ends in an empty name that getline does not return.
+    if (lightings.empty() || list.back() == ',') {
+      throw InputError("--lighting: must list nominal, low_sun, overcast or passing_clouds, got an empty name in \"" +
+                       list + "\"");
     }
   }
   for (const auto& w : worlds) field::load_world(w);  // every world checked before any work
 
   const std::filesystem::path dir = *out;
-  io::create_output_folder(dir, "--out " + dir.string());
+  const io::OutputFolder folder(dir, output_rule(*args, "--out " + dir.string()));
   const Rng root(seed);
   std::string index;
   render::Context context;  // one for every field's scene

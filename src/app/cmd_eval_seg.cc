@@ -3,6 +3,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "lavender/common/error.h"
 #include "lavender/io/files.h"
 #include "lavender/nn/eval.h"
@@ -19,6 +20,7 @@ int cmd_eval_seg(const Argv& argv) {
           .option("--out", "DIR", "write report.txt and side-by-side pictures (RGB | truth | prediction) there")
           .option("--pictures", "N", "number of pictures with --out (default 6)")
           .option("--threads", "N", "torch threads (default 1)")
+          .flag(io::kReplaceFlag, kReplaceHelp)
           .parse(argv);
   if (!args) return kExitOk;
   const auto model_file = args->value("--model");
@@ -31,15 +33,21 @@ int cmd_eval_seg(const Argv& argv) {
   if (pictures < 0) throw InputError("--pictures: must be >= 0, got " + std::to_string(pictures));
 
   // Everything is checked before any work starts.
+  std::optional<io::OutputRule> rule;
+  if (const auto out = args->value("--out")) {
+    rule = output_rule(*args, "--out " + *out);
+    io::check_output_folder(*out, *rule);
+  }
   const nn::SegmentationModel model = nn::SegmentationModel::load(*model_file);
   const nn::Dataset data = nn::scan_dataset(*data_dir);
   nn::set_threads(threads);
 
   nn::EvalOptions options;
   options.pictures = pictures;
-  if (const auto out = args->value("--out")) {
-    options.pictures_dir = *out;
-    io::create_output_folder(options.pictures_dir, "--out " + *out);
+  std::optional<io::OutputFolder> folder;
+  if (rule) {
+    options.pictures_dir = *args->value("--out");
+    folder.emplace(options.pictures_dir, *rule);
   }
   const nn::EvalReport report = nn::evaluate(model, data, options);
   const std::string table = "model " + *model_file + " (" + model.config().arch + ") on " + *data_dir + "\n" +

@@ -5,6 +5,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
 #include "lavender/config/visit.h"
@@ -39,7 +40,8 @@ int cmd_field(const Argv& argv) {
       .option("--out", "DIR", "folder for field.json and field.png (required)")
       .option("--seed", "N", "generator seed (default 1)")
       .option("--assets", "DIR", "assets folder with plants/models.yaml (default: beside WORLD or its folder, else on the search path)")
-      .repeated("--set", "KEY=VALUE", "override a key of the world spec, e.g. rows.count=3");
+      .repeated("--set", "KEY=VALUE", "override a key of the world spec, e.g. rows.count=3 (no 'world.' before it)")
+      .flag(io::kReplaceFlag, kReplaceHelp);
   const auto args = parser.parse(argv);
   if (!args) return kExitOk;
   const std::filesystem::path world = config::find_cli_path(args->positional()[0], "WORLD", "world file");
@@ -49,12 +51,14 @@ int cmd_field(const Argv& argv) {
   const std::filesystem::path assets = args->value("--assets") ? std::filesystem::path(*args->value("--assets")) : field::assets_folder_for(world);
 
   // Everything is validated before anything is written.
-  const field::WorldSpec spec = field::load_world(world, args->values("--set"));
+  const std::filesystem::path dir = *out;
+  const io::OutputRule rule = output_rule(*args, "--out " + dir.string());
+  io::check_output_folder(dir, rule);
+  const field::WorldSpec spec = field::load_world(world, world_spec_sets(args->values("--set"), "field"));
   const field::ModelCatalog catalog = field::load_models(assets);
   const field::Field f = field::generate_field(spec, seed, catalog);
 
-  const std::filesystem::path dir = *out;
-  io::create_output_folder(dir, "--out " + dir.string());
+  const io::OutputFolder folder(dir, rule);
   io::write_file_atomic(dir / "field.json", field::field_json_text(f, assets, config::to_json(spec)));
   io::write_bgr(dir / "field.png", field::draw_top_view(f));
 

@@ -4,7 +4,9 @@
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "lavender/common/error.h"
+#include "lavender/common/text.h"
 #include "lavender/io/files.h"
 #include "lavender/sim/plan_reports.h"
 #include "lavender/sim/report.h"
@@ -41,6 +43,7 @@ int cmd_merge(const Argv& argv) {
                 "command that completes them, and writes nothing (exit 1).")
           .positionals("SHARD", "a folder written by lavender run --shard K/N")
           .option("--out", "DIR", "where the merged results go (required)")
+          .flag(io::kReplaceFlag, kReplaceHelp)
           .parse(argv);
   if (!args) return kExitOk;
   if (!args->value("--out")) throw InputError("lavender merge: --out DIR is required");
@@ -49,15 +52,17 @@ int cmd_merge(const Argv& argv) {
   const sim::Merge merge = sim::find_runs(shards);
   const sim::PlanOutline& outline = shards.front().manifest.outline;
   if (!merge.complete()) {
-    std::cerr << "lavender merge: " << outline.name << ": " << merge.missing.size() << " of " << merge.runs.size()
-              << " run(s) missing, " << merge.duplicated.size() << " duplicated; nothing written\n"
+    std::cerr << "lavender merge: " << outline.name << ": " << merge.missing.size() << " of " << count_of(static_cast<long long>(merge.runs.size()), "run")
+              << " missing, " << merge.duplicated.size() << " duplicated; nothing written\n"
               << sim::merge_report(shards, merge);
     return kExitFailure;
   }
   std::vector<sim::VariantResult> variants = sim::merged_results(shards, merge);
 
   const fs::path out = *args->value("--out");
-  io::create_output_folder(out, "--out " + out.string());
+  io::OutputRule rule = output_rule(*args, "--out " + out.string());
+  rule.inputs_inside = dirs;  // DIR/shards/K merged into DIR: the shards stay
+  const io::OutputFolder folder(out, rule);
   for (const sim::MergedRun& run : merge.runs) copy_run(run.found_in.front(), outline.run_dir(out, run.variant, run.run));
   std::string printed;
   bool any_error = false;
@@ -73,8 +78,8 @@ int cmd_merge(const Argv& argv) {
   }
   if (outline.swept()) printed = sim::write_sweep_reports(out, variants);
   std::cout << printed;
-  std::cerr << "lavender merge: " << outline.name << ": " << merge.runs.size() << " run(s) from " << shards.size()
-            << " shard folder(s) into " << out.string() << "\n";
+  std::cerr << "lavender merge: " << outline.name << ": " << count_of(static_cast<long long>(merge.runs.size()), "run") << " from "
+            << count_of(static_cast<long long>(shards.size()), "shard folder") << " into " << out.string() << "\n";
   return any_error ? kExitFailure : kExitOk;
 }
 

@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
 #include "lavender/config/visit.h"
@@ -76,6 +77,16 @@ cv::Mat colourise_labels(const cv::Mat& label) {
   return out;
 }
 
+// A base off the terrain would stand on nothing and see only sky.
+void check_on_terrain(const field::Terrain& t, const geometry::Pose2& pose, const std::string& text) {
+  const double x1 = t.origin_x_m + (t.nx - 1) * t.cell_m, y1 = t.origin_y_m + (t.ny - 1) * t.cell_m;
+  if (pose.x >= t.origin_x_m && pose.x <= x1 && pose.y >= t.origin_y_m && pose.y <= y1) return;
+  char extent[160];
+  std::snprintf(extent, sizeof extent, "must be on the field's terrain (x %.2f to %.2f m, y %.2f to %.2f m)",
+                t.origin_x_m, x1, t.origin_y_m, y1);
+  throw InputError(std::string("--pose: ") + extent + ", got " + text);
+}
+
 }  // namespace
 
 int cmd_render(const Argv& argv) {
@@ -92,10 +103,12 @@ int cmd_render(const Argv& argv) {
           .option("--time", "S", "time for the lighting schedule, s (default 0)")
           .option("--config", "FILE", "YAML with camera:, lighting: and render: sections")
           .option("--assets", "DIR", "assets folder (default: WORLD/../../assets, else ./assets)")
-          .option("--repeat", "N", "render the frame N times and report the median time (default 1)")
+          .option("--repeat", "N",
+                  "after the first frame, render it N more times and report their median time (default 0)")
           .repeated("--set", "KEY=VALUE",
                     "override a key: camera.*, lighting.* and render.* go to the camera,\n"
                     "      anything else to the world spec (e.g. camera.width=640, rows.count=4)")
+          .flag(io::kReplaceFlag, kReplaceHelp)
           .parse(argv);
   if (!args) return kExitOk;
   const auto out = args->value("--out");
@@ -106,8 +119,8 @@ int cmd_render(const Argv& argv) {
   const std::uint64_t seed = parse_u64("--seed", args->value_or("--seed", "1"));
   const std::uint64_t frame_seed = parse_u64("--frame-seed", args->value_or("--frame-seed", "0"));
   const double time_s = args->double_value_or("--time", 0.0);
-  const int repeat = args->int_value_or("--repeat", 1);
-  if (repeat < 1) throw InputError("--repeat: must be an integer >= 1, got " + std::to_string(repeat));
+  const int repeat = args->int_value_or("--repeat", 0);
+  if (repeat < 0) throw InputError("--repeat: must be an integer >= 0, got " + std::to_string(repeat));
   const std::filesystem::path world = config::find_cli_path(args->positional()[0], "WORLD", "world file");
   const std::filesystem::path assets =
       args->value("--assets") ? std::filesystem::path(*args->value("--assets")) : field::assets_folder_for(world);
@@ -128,11 +141,12 @@ int cmd_render(const Argv& argv) {
 
   // Everything is validated before the renderer starts.
   const auto t0 = std::chrono::steady_clock::now();
-  const field::WorldSpec spec = field::load_world(world, world_sets);
+  const field::WorldSpec spec = field::load_world(world, world_spec_sets(world_sets, "render"));
   const field::Field f = field::generate_field(spec, seed, assets);
+  check_on_terrain(f.terrain, pose, *pose_text);
   const mesh::ModelMeshes meshes = render::load_model_meshes(f);
   const std::filesystem::path dir = *out;
-  io::create_output_folder(dir, "--out " + dir.string());
+  const io::OutputFolder folder(dir, output_rule(*args, "--out " + dir.string()));
   const auto t1 = std::chrono::steady_clock::now();
   render::Context context(device);
   const render::Scene scene(context, f, meshes, cfg.render);
@@ -145,9 +159,10 @@ int cmd_render(const Argv& argv) {
   const render::RenderStats s = view.last_stats();  // the repeats below reuse the shadow map
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   // Timing only: the repeats' frames are identical to the first and dropped.
+  // The first frame draws the shadow map too, so it is not one of the timed frames.
   std::vector<double> times;
   const std::clock_t cpu0 = std::clock();
-  for (int i = 1; i < repeat; ++i) {
+  for (int i = 0; i < repeat; ++i) {
     const auto a = std::chrono::steady_clock::now();
     view.render_from_base(base, cfg.camera, lighting, frame_seed);
     times.push_back(ms(a, std::chrono::steady_clock::now()));
@@ -188,7 +203,8 @@ int cmd_render(const Argv& argv) {
     // Process CPU time counts llvmpipe's threads too, and is less disturbed
     // than wall time by other programs on a shared machine.
     const double cpu_ms = 1000.0 * double(cpu1 - cpu0) / CLOCKS_PER_SEC / double(times.size());
-    std::printf("median of %zu repeats: %.2f ms per frame (%.2f ms of CPU per frame, all threads)\n", times.size(),
+    std::printf("median of %zu frame%s after the first: %.2f ms per frame (%.2f ms of CPU per frame, all threads)\n",
+                times.size(), times.size() == 1 ? "" : "s",
                 times[times.size() / 2], cpu_ms);
   }
   std::printf("wrote rgb.png, depth.png, label.png, depth_vis.png, label_vis.png, render.json in %s\n", dir.c_str());

@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "lavender/bag/reader.h"
 #include "lavender/common/error.h"
 #include "lavender/config/visit.h"
@@ -131,6 +132,7 @@ int cmd_replay(const Argv& argv) {
                         .option("--config", "FILE", "YAML file with controller: and perception: sections")
                         .repeated("--set", "KEY=VALUE", "override one key, e.g. controller.window=5")
                         .option("--overlay", "DIR", "write a picture of each frame's decision there")
+                        .flag(io::kReplaceFlag, "replace what the --overlay folder holds")
                         .parse(argv);
   if (!args) return kExitOk;
 
@@ -159,7 +161,8 @@ int cmd_replay(const Argv& argv) {
   control::RowFollower controller(cfg.controller, sim::controller_camera(cfg.camera, w, h));
   geometry::Pose2 moved;  // as commanded: what the robust follower takes for odometry
   const auto overlay_dir = args->value("--overlay");
-  if (overlay_dir) io::create_output_folder(*overlay_dir, "--overlay " + *overlay_dir);
+  std::optional<io::OutputFolder> overlay_folder;
+  if (overlay_dir) overlay_folder.emplace(*overlay_dir, output_rule(*args, "--overlay " + *overlay_dir));
   for (std::size_t i = 0; i < frames.index.size(); ++i) {
     const perception::Frame frame = frames.load(i);
     const cv::Mat mask = segmenter->segment(frame);
@@ -186,13 +189,16 @@ int cmd_export_bag(const Argv& argv) {
                                  "colour and depth paired by stamp as lavender replay pairs them.");
   const auto args = topic_options(parser)
                         .positional("BAG", "a ROS 1 bag")
-                        .option("--out", "DIR", "the folder to write (created; must be empty if it exists)")
+                        .option("--out", "DIR", "the folder to write (created; one that holds anything is refused)")
+                        .flag(io::kReplaceFlag, kReplaceHelp)
                         .parse(argv);
   if (!args) return kExitOk;
   const auto out = args->value("--out");
   if (!out) throw InputError("export-bag: --out DIR is required");
+  const io::OutputRule rule = output_rule(*args, "--out " + *out);
+  io::check_output_folder(*out, rule);
   const bag::BagFrames frames(args->positional()[0], topics_of(*args), {});
-  io::create_output_folder(*out, "--out " + *out);
+  const io::OutputFolder folder(*out, rule);
   const std::size_t n = bag::export_frames(frames, *out);
   std::cerr << "lavender export-bag: " << n << " frame(s) in " << *out;
   if (frames.unpaired() > 0) std::cerr << ", " << frames.unpaired() << " without a partner skipped";

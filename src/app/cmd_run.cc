@@ -1,6 +1,7 @@
 // lavender run [SCENARIO]: the closed loop over every run of a scenario,
 // with tables, plots and a summary under results/<scenario>/; with
 // --shard K/N, one part of them and shard.json, for `lavender merge`.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -11,13 +12,17 @@
 #include "args.h"
 #include "commands.h"
 #include "lavender/common/error.h"
+#include "lavender/common/text.h"
 #include "lavender/config/search_path.h"
 #include "lavender/io/files.h"
 #include "lavender/sim/batch.h"
 #include "lavender/sim/plan.h"
 #include "lavender/sim/plan_reports.h"
+#include "lavender/sim/provenance.h"
 #include "lavender/sim/report.h"
 #include "lavender/sim/shard.h"
+#include "lavender/sim/sweep_report.h"
+#include "output.h"
 #include "recorders.h"
 #include "segmenters.h"
 
@@ -42,6 +47,21 @@ fs::path find_scenario(const std::string& arg) {
   return config::find_cli_path(arg, "SCENARIO", "scenario file");
 }
 
+// The longest paths a run of the plan writes under its folder (a temporary
+// file beside each result, named with a process number of up to 7 digits),
+// checked against the system's limits before any run starts.
+std::vector<fs::path> longest_paths(const sim::PlanOutline& outline) {
+  const std::string tmp = ".tmp.4194304";
+  std::vector<fs::path> paths{"trajectories.png" + tmp, "summary.json" + tmp};
+  for (const std::string& key : outline.sweep_keys) paths.push_back(sim::sweep_picture_name(key) + tmp);
+  for (std::size_t v = 0; v < outline.variants.size(); ++v) {
+    for (std::size_t r = 0; r < outline.variants[v].runs.size(); ++r) {
+      paths.push_back(outline.run_dir("", v, r) / ("trajectory.tum" + tmp));
+    }
+  }
+  return paths;
+}
+
 }  // namespace
 
 int cmd_run(const Argv& argv) {
@@ -54,7 +74,10 @@ int cmd_run(const Argv& argv) {
           .option("--out", "DIR", "where results go (default: results/<scenario name> in the working folder)")
           .option("-j", "N", "runs at once: worker processes, each running run after run (default 1)")
           .repeated("--set", "KEY=VALUE", "override a scenario key, e.g. controller.v_max=0.4")
-          .flag("--resume", "skip runs already finished with the same configuration")
+          .flag("--resume",
+                "go on in a folder of an earlier run: keep each run that finished with the same settings, inputs\n"
+                "      and program, redo the others (saying why), and drop what the plan no longer has")
+          .flag(io::kReplaceFlag, kReplaceHelp)
           .flag("--bag", "record each run as a ROS bag, run.bag in its folder (loop.record_bag=true)")
           .flag("--video", "record each run as a video, run.mp4 in its folder (loop.record_video=true)")
           .option("--shard", "K/N",
@@ -72,9 +95,18 @@ int cmd_run(const Argv& argv) {
   std::vector<std::string> sets = args->values("--set");
   if (args->flag("--bag")) sets.emplace_back("loop.record_bag=true");
   if (args->flag("--video")) sets.emplace_back("loop.record_video=true");
-  const sim::Plan plan = sim::make_plan(scenario, sets);
+  sim::Plan plan = sim::make_plan(scenario, sets);
+  const nlohmann::json command = command_line("run", argv);
+  for (sim::Variant& v : plan.variants) {
+    for (sim::RunPlan& r : v.runs) r.command = command;
+  }
   const sim::PlanOutline outline = sim::outline_of(plan);
   const fs::path out = args->value("--out") ? fs::path(*args->value("--out")) : fs::path("results") / plan.name;
+  io::OutputRule rule =
+      output_rule(*args, (args->value("--out") ? "--out " : "results folder ") + out.string(), /*can_resume=*/true);
+  rule.longest_paths = longest_paths(outline);
+  io::check_output_folder(out, rule);
+  if (rule.existing == io::Existing::kResume) sim::check_resumable(out, rule.label);
 
   // One flat list of every run of every variant, in plan order; a shard
   // keeps its part of it.
@@ -105,22 +137,28 @@ int cmd_run(const Argv& argv) {
   // The workers start and build the segmenters (loading weights) here: bad
   // weights stop the command before any run, with nothing written.
   sim::Batch batch(items, options, make_segmenter);
-  io::create_output_folder(out, (args->value("--out") ? "--out " : "results folder ") + out.string());
+  const io::OutputFolder folder(out, rule);
+  // What an earlier plan left and this one does not write goes: the folder
+  // ends as a fresh run of this plan would leave it.
+  if (options.resume) sim::remove_entries_outside(out, outline);
   if (shard) {
     // First, so that a shard killed part way still tells the merge what it owed.
     // The scenario by its absolute path: the command that completes the
     // shard may run from another folder.
+    std::vector<nlohmann::json> inputs;
+    for (const sim::BatchItem& item : items) inputs.push_back(item.run->inputs);
     const sim::ShardManifest manifest{outline, sim::plan_hash(plan), sim::software_json(), *shard,
-                                      fs::absolute(scenario).lexically_normal().string(), sets};
+                                      fs::absolute(scenario).lexically_normal().string(), sets,
+                                      sim::merged_inputs(inputs)};
     io::write_file_atomic(out / "shard.json", sim::shard_json(manifest).dump(2) + "\n");
   }
   std::cerr << "lavender run: " << plan.name << ": "
             << (shard ? "shard " + std::to_string(shard->k) + "/" + std::to_string(shard->n) + ", " +
                             std::to_string(items.size()) + " of "
                       : "")
-            << plan.run_count() << " run(s)"
-            << (plan.variants.size() > 1 ? " in " + std::to_string(plan.variants.size()) + " variants" : "") << ", "
-            << jobs << " at a time, results in " << out.string() << "\n";
+            << count_of(static_cast<long long>(plan.run_count()), "run")
+            << (plan.variants.size() > 1 ? " in " + count_of(static_cast<long long>(plan.variants.size()), "variant") : "")
+            << ", " << std::min<std::size_t>(jobs, std::max<std::size_t>(batch.to_run(), 1)) << " at a time, results in " << out.string() << "\n";
 
   const auto t0 = Clock::now();
   std::string printed;  // the table, or the sweep's CSV
@@ -156,7 +194,9 @@ int cmd_run(const Argv& argv) {
   }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   std::cout << printed;
-  std::cerr << "lavender run: done in " << wall << " s\n";
+  char done[64];
+  std::snprintf(done, sizeof done, "lavender run: done in %.1f s\n", wall);
+  std::cerr << done;
   return any_error ? kExitFailure : kExitOk;
 }
 

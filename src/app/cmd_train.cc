@@ -1,17 +1,28 @@
 // lavender train: trains the segmentation network on a dataset folder.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "args.h"
 #include "commands.h"
+#include "output.h"
 #include "lavender/common/error.h"
 #include "lavender/config/visit.h"
+#include "lavender/nn/dataset.h"
 #include "lavender/nn/train.h"
 
 namespace lavender::app {
 namespace {
+
+// "0.9051", or "n/a" where the validation frames have no crop and the model found none.
+std::string iou_text(double iou) {
+  if (std::isnan(iou)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", iou);
+  return text;
+}
 
 // A progress bar redrawn in place on a terminal; plain lines (one per tenth
 // of an epoch and one per epoch) when stderr is a file or a CI log.
@@ -22,8 +33,8 @@ class ProgressPrinter {
   void operator()(const nn::TrainProgress& p) {
     char line[256];
     if (p.epoch_done) {
-      std::snprintf(line, sizeof line, "epoch %d/%d  loss %.4f  val IoU %.4f  %.1f s", p.epoch, p.epochs,
-                    p.epoch_loss, p.val_iou, p.seconds);
+      std::snprintf(line, sizeof line, "epoch %d/%d  loss %.4f  val IoU %s  %.1f s", p.epoch, p.epochs,
+                    p.epoch_loss, iou_text(p.val_iou).c_str(), p.seconds);
       std::cerr << (tty_ ? "\r\033[K" : "") << line << "\n";
       return;
     }
@@ -68,6 +79,8 @@ int cmd_train(const Argv& argv) {
           .repeated("--set", "KEY=VALUE", "override one parameter, e.g. augment.hue=0.05")
           .option("--init", "MODEL", "start from these weights (same --arch and model.low_stride), not from --seed's")
           .flag("--resume", "continue from MODEL.ckpt if it exists")
+          .flag(io::kReplaceFlag, "replace MODEL, MODEL.ckpt and MODEL.json where they exist (without it, or\n"
+                                  "      --resume, an existing one is refused)")
           .parse(argv);
   if (!args) return kExitOk;
   const auto data = args->value("--data");
@@ -91,10 +104,16 @@ int cmd_train(const Argv& argv) {
     if (init->empty()) throw InputError("--init: must name a model file, got an empty string");
     options.init = *init;
   }
+  // The same rule as an output folder's, for the three files it writes.
+  nn::scan_dataset(*data);  // a bad folder is refused before anything is replaced
+  const std::filesystem::path model_file = *out;
+  io::claim_output_files({model_file, nn::checkpoint_path(model_file), model_file.string() + ".json"},
+                         output_rule(*args, "--out " + *out, true));
   ProgressPrinter printer;
   const nn::TrainResult r = nn::train(*data, *out, params, options, std::ref(printer));
   std::cout << "trained " << params.model.arch << " on " << r.train_frames << " frames (" << r.val_frames
-            << " held out); best epoch " << r.best_epoch << ", validation IoU " << r.best_val_iou << "\n"
+            << " held out); best epoch " << r.best_epoch << ", validation IoU " << iou_text(r.best_val_iou)
+            << (std::isnan(r.best_val_iou) ? " (no crop in the validation frames, and none found)" : "") << "\n"
             << "wrote " << *out << ", " << nn::checkpoint_path(*out).string() << ", " << *out << ".json\n";
   return kExitOk;
 }

@@ -1,1 +1,1 @@
-lavender_module(common SOURCES rng.cc)
+lavender_module(common SOURCES rng.cc text.cc)

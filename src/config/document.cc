@@ -81,6 +81,10 @@ void apply_override(Document& doc, const std::string& assignment, const std::str
   }
   const std::string key_path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  // YAML reads "" as null, which every key takes as "not set": the default.
+  if (text.find_first_not_of(" \t") == std::string::npos) {
+    throw InputError(origin + " " + key_path + ": needs a value after '=' (an empty one would silently be the default)");
+  }
   const auto parts = split_path(key_path);
   for (const auto& part : parts) {
     if (part.empty()) throw InputError(origin + " " + assignment + ": empty key in the key path");

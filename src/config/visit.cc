@@ -23,6 +23,12 @@ std::string join_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+std::string Checker::other(const std::string& key, const std::string& shown) const {
+  const std::string path = join_path(path_, key);
+  const std::string origin = doc_.origin_of(path);
+  return path + " (" + shown + (origin == doc_.source ? "" : ", set by " + origin) + ")";
+}
+
 Reader::Reader(const Document& doc)
     : doc_(doc), node_(doc.root), used_(std::make_shared<std::set<std::string>>()) {}
 

@@ -19,9 +19,10 @@ std::string metres(double x) {
 }  // namespace
 
 void RowsSpec::validate(const config::Checker& c) const {
-  if (plant_spacing_m > length_m) c.fail("plant_spacing_m", "must be <= rows.length_m (" + metres(length_m) + ")", plant_spacing_m);
+  if (plant_spacing_m > length_m) c.fail("plant_spacing_m", "must be <= " + c.other("length_m", metres(length_m)), plant_spacing_m);
   if (jitter_m >= plant_spacing_m / 4) {
-    c.fail("jitter_m", "must be < plant_spacing_m / 4 (" + metres(plant_spacing_m / 4) + ") so plants keep their order", jitter_m);
+    c.fail("jitter_m", "must be < a quarter of " + c.other("plant_spacing_m", metres(plant_spacing_m)) + " so plants keep their order",
+           jitter_m);
   }
   // The outermost row is an offset of row 0 by (count - 1) pitches; it must
   // not reach the centre of curvature, or the rows would fold over.
@@ -46,7 +47,7 @@ void RowsSpec::validate(const config::Checker& c) const {
 }
 
 void WeedsSpec::validate(const config::Checker& c) const {
-  if (min_height_m > max_height_m) c.fail("min_height_m", "must be <= weeds.max_height_m (" + metres(max_height_m) + ")", min_height_m);
+  if (min_height_m > max_height_m) c.fail("min_height_m", "must be <= " + c.other("max_height_m", metres(max_height_m)), min_height_m);
 }
 
 void TerrainSpec::validate(const config::Checker& c) const {
@@ -69,11 +70,11 @@ void WorldSpec::validate(const config::Checker& c) const {
   if (canopy >= rows.pitch_m) {
     c.fail("rows.pitch_m",
            "must be wider than the widest " + plants.growth_stage + " canopy (" + metres(canopy) +
-               " at plants.size_scale " + config::describe(plants.size_scale) + "), or the corridor closes",
+               " at " + c.other("plants.size_scale", config::describe(plants.size_scale)) + "), or the corridor closes",
            rows.pitch_m);
   }
   if (terrain.bed_width_m >= rows.pitch_m) {
-    c.fail("terrain.bed_width_m", "must be < rows.pitch_m (" + metres(rows.pitch_m) + ")", terrain.bed_width_m);
+    c.fail("terrain.bed_width_m", "must be < " + c.other("rows.pitch_m", metres(rows.pitch_m)), terrain.bed_width_m);
   }
   const double area = rows.length_m * rows.count * rows.pitch_m;
   if (weeds.density_per_m2 * area > 200000) {
@@ -84,9 +85,12 @@ void WorldSpec::validate(const config::Checker& c) const {
   }
 }
 
-WorldSpec load_world(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+WorldSpec load_world(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                     const std::vector<std::string>& origins) {
   config::Document doc = config::load_file(file, "world file");
-  config::apply_overrides(doc, overrides);
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    config::apply_override(doc, overrides[i], i < origins.size() ? origins[i] : "--set");
+  }
   WorldSpec spec = config::read_document<WorldSpec>(doc);
   spec.source = file.string();
   return spec;

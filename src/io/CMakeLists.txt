@@ -1,3 +1,4 @@
 lavender_module(io
-  SOURCES files.cc images.cc plot.cc
-  DEPS lavender_common opencv_core opencv_imgproc opencv_imgcodecs)
+  SOURCES files.cc images.cc output_folder.cc plot.cc
+  DEPS lavender_common opencv_core opencv_imgproc opencv_imgcodecs
+  PRIVATE_DEPS OpenSSL::Crypto)

@@ -2,10 +2,13 @@
 
 #include <cerrno>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
 #include <sstream>
 #include <system_error>
 
 #include <fcntl.h>
+#include <openssl/evp.h>
 #include <unistd.h>
 
 #include "lavender/common/error.h"
@@ -76,6 +79,26 @@ void create_output_folder(const fs::path& dir, const std::string& label) {
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {
     throw InputError(label + ": cannot write in the folder (" + system_reason(errno) + ")");
   }
+}
+
+std::string sha256_of_file(const fs::path& file) {
+  check_input_file(file);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) refuse(file, "cannot read (" + system_reason(errno) + ")");
+  const std::unique_ptr<EVP_MD_CTX, void (*)(EVP_MD_CTX*)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) throw std::runtime_error("SHA-256: cannot start");
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    EVP_DigestUpdate(ctx.get(), buffer, static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) refuse(file, "cannot read (" + system_reason(errno) + ")");
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int size = 0;
+  EVP_DigestFinal_ex(ctx.get(), digest, &size);
+  static const char* kHex = "0123456789abcdef";
+  std::string hex;
+  for (unsigned int i = 0; i < size; ++i) hex += {kHex[digest[i] >> 4], kHex[digest[i] & 15]};
+  return hex;
 }
 
 void write_file_atomic(const fs::path& file, std::string_view content) {

@@ -14,6 +14,7 @@ namespace {
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kTickScale = 0.42, kLabelScale = 0.5, kTitleScale = 0.56;
 constexpr int kLeft = 80, kRight = 24, kTopTitle = 40, kTopBare = 16, kBottom = 54;
+constexpr int kYTitleWidth = 26;  // the y axis's title, turned a quarter, at the picture's left edge
 constexpr int kLegendRow = 20, kLegendGlyph = 26;
 constexpr int kShift = 4;  // sub-pixel bits for cv drawing calls
 constexpr double kSub = 1 << kShift;
@@ -55,6 +56,11 @@ void dashed_polyline(cv::Mat& img, const std::vector<cv::Point2d>& pts, const Li
 
 void check_sizes(std::size_t a, std::size_t b, const char* what) {
   if (a != b) throw std::invalid_argument(std::string("Plot::") + what + ": series of different lengths");
+}
+
+// The distance between ticks (the whole range for a single tick).
+double tick_step(const std::vector<double>& ticks, double lo, double hi) {
+  return ticks.size() > 1 ? ticks[1] - ticks[0] : hi - lo;
 }
 
 }  // namespace
@@ -179,10 +185,12 @@ Plot::Ranges Plot::ranges() const {
   return r;
 }
 
-int Plot::legend_rows() const {
+int Plot::legend_rows() const { return legend_rows_at(left_margin()); }
+
+int Plot::legend_rows_at(int left) const {
   if (legend_ != LegendPlace::kBelow) return 0;
   int rows = 0, x = 0;
-  const int avail = width_ - kLeft - kRight;
+  const int avail = width_ - left - kRight;
   for (const auto& s : series_) {
     if (s.label.empty()) continue;
     const int w = kLegendGlyph + 6 + text_width(s.label, kTickScale) + 18;
@@ -192,16 +200,37 @@ int Plot::legend_rows() const {
   return rows;
 }
 
-int Plot::height() const {
+int Plot::height() const { return height_at(left_margin()); }
+
+int Plot::height_at(int left) const {
   if (!area_height_) return height_;
-  const int below = legend_rows() > 0 ? legend_rows() * kLegendRow + 6 : 0;
-  return *area_height_ + (title_.empty() ? kTopBare : kTopTitle) + kBottom + below;
+  const int rows = legend_rows_at(left);
+  return *area_height_ + (title_.empty() ? kTopBare : kTopTitle) + kBottom + (rows > 0 ? rows * kLegendRow + 6 : 0);
 }
 
-cv::Rect Plot::area() const {
+cv::Rect Plot::area_at(int left) const {
   const int top = title_.empty() ? kTopBare : kTopTitle;
-  const int below = legend_rows() > 0 ? legend_rows() * kLegendRow + 6 : 0;
-  return {kLeft, top, width_ - kLeft - kRight, std::max(20, height() - top - kBottom - below)};
+  const int rows = legend_rows_at(left);
+  const int below = rows > 0 ? rows * kLegendRow + 6 : 0;
+  return {left, top, width_ - left - kRight, std::max(20, height_at(left) - top - kBottom - below)};
+}
+
+cv::Rect Plot::area() const { return area_at(left_margin()); }
+
+std::vector<double> Plot::y_ticks(int area_height) const {
+  const Ranges rg = ranges();
+  return nice_ticks(rg.y_lo, rg.y_hi, std::max(2, area_height / 55));
+}
+
+int Plot::left_margin() const {
+  // Wide enough for the widest y tick label beside the y axis's title (the
+  // ticks as laid out with the default margin: more room never adds ticks).
+  const Ranges rg = ranges();
+  const auto yt = y_ticks(area_at(kLeft).height);
+  const double step = tick_step(yt, rg.y_lo, rg.y_hi);
+  int widest = 0;
+  for (double v : yt) widest = std::max(widest, text_width(tick_label(v, step), kTickScale));
+  return std::max(kLeft, widest + kYTitleWidth + 10);
 }
 
 cv::Mat Plot::render() const {
@@ -214,9 +243,9 @@ cv::Mat Plot::render() const {
 
   // Grid and tick labels.
   const auto xt = nice_ticks(rg.x_lo, rg.x_hi, std::max(2, a.width / 110));
-  const auto yt = nice_ticks(rg.y_lo, rg.y_hi, std::max(2, a.height / 55));
-  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : rg.x_hi - rg.x_lo;
-  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : rg.y_hi - rg.y_lo;
+  const auto yt = y_ticks(a.height);
+  const double xstep = tick_step(xt, rg.x_lo, rg.x_hi);
+  const double ystep = tick_step(yt, rg.y_lo, rg.y_hi);
   cv::Mat area_img = img(a);
   for (double v : xt) {
     const int x = static_cast<int>(std::lround(px(v)));

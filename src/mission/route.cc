@@ -49,6 +49,15 @@ std::string metres(double x) {
   return out.str();
 }
 
+// The keys that set the turn line, max(exit_m, entry_offset_m + approach),
+// for the hint of a turn that does not fit: lowering any other changes nothing.
+std::string turn_line_keys(const HeadlandParams& h, double approach) {
+  if (h.exit_m >= h.entry_offset_m + approach) return "exit_m (" + metres(h.exit_m) + ", the turn line)";
+  const char* approach_key = approach <= h.min_approach_m + 1e-9 ? "min_approach_m" : "approach_m";
+  return std::string("entry_offset_m + ") + approach_key + " (" + metres(h.entry_offset_m) + " + " + metres(approach) +
+         ", the turn line)";
+}
+
 Turn plan_turn(const field::Field& field, const Leg& from, const Leg& to, const HeadlandParams& h,
                const std::string& where) {
   const double length = from.centerline.length();
@@ -80,7 +89,7 @@ Turn plan_turn(const field::Field& field, const Leg& from, const Leg& to, const 
                      " (half of dwa.v_max at dwa.omega_max x dwa.yaw_response) but the headland leaves " + metres(room) +
                      " past the turn line " +
                      metres(turn_line) + " (world rows.headland_m = " + metres(field.headland_m) +
-                     "): widen the headland or lower exit_m, min_approach_m, entry_offset_m or dwa.v_max");
+                     "): widen the headland or lower " + turn_line_keys(h, approach) + " or dwa.v_max");
   }
   const geometry::DubinsPath dubins = geometry::shortest_dubins_path(turn_from, turn_to, radius);
 

@@ -1,5 +1,7 @@
 #include "archive_check.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <optional>
 
@@ -47,6 +49,16 @@ class Zip {
     throw InputError(name_ + ": not a readable model file (" + why + ")");
   }
 
+  // Printable ASCII and white space in its first 512 bytes (YAML, JSON, a script).
+  bool is_text() const {
+    const std::size_t n = std::min<std::size_t>(bytes_.size(), 512);
+    for (std::size_t i = 0; i < n; ++i) {
+      const unsigned char c = static_cast<unsigned char>(bytes_[i]);
+      if (!(std::isprint(c) || std::isspace(c))) return false;
+    }
+    return n > 0;
+  }
+
   // Little-endian fields at `at`, inside the file.
   std::uint32_t u16(std::size_t at) const { return byte(at) | byte(at + 1) << 8; }
   std::uint32_t u32(std::size_t at) const { return u16(at) | u16(at + 2) << 16; }
@@ -55,6 +67,11 @@ class Zip {
   }
 
   void check() const {
+    // A model is a zip archive (torch::save's): say what else it is, not
+    // which part of a zip it lacks.
+    if (bytes_.size() < 4 || u32(0) != 0x04034b50u) {
+      fail(std::string("not a zip archive, as lavender train writes") + (is_text() ? ": it is a text file" : ""));
+    }
     // The end of central directory: 22 bytes and a comment of up to 65535.
     if (bytes_.size() < 22) fail("too short for a zip archive");
     std::size_t end = std::string_view::npos;

@@ -52,14 +52,22 @@ torch::Tensor to_target(const std::vector<const cv::Mat*>& masks) {
   return t.to(torch::kFloat);
 }
 
-// Pooled IoU over the validation frames. A split with no crop at all that
-// the model also finds empty counts as perfect.
+// Pooled IoU over the validation frames, as lavender eval-seg scores it: a
+// split with no crop at all that the model also finds empty has none (NaN).
 double validate(const SegmentationModel& model, const std::vector<LoadedFrame>& frames, const std::vector<int>& val) {
   PixelCounts counts;
   for (int i : val) counts.add(frames[i].mask, model.predict_mask(frames[i].rgb));
-  const double iou = counts.iou();
-  return std::isnan(iou) ? 1.0 : iou;
+  return counts.iou();
 }
+
+// An epoch with an IoU beats one without (n/a), and a higher IoU a lower one.
+bool better_epoch(const TrainResult& so_far, double iou) {
+  if (so_far.best_epoch == 0) return true;
+  if (std::isnan(iou)) return false;
+  return std::isnan(so_far.best_val_iou) || iou > so_far.best_val_iou;
+}
+
+double iou_or_nan(const nlohmann::json& v) { return v.is_null() ? std::nan("") : v.get<double>(); }
 
 // The parameters that must match to resume (epochs may grow, threads
 // change), and the --init weights if any, so that the card still names them.
@@ -141,7 +149,7 @@ Checkpoint load_checkpoint(const fs::path& file, SegmentationModel& model, torch
   c.result.best_val_iou = best_iou.toDouble();
   try {
     for (const auto& e : nlohmann::json::parse(history.toStringRef())) {
-      c.result.history.push_back({e.at("epoch").get<int>(), e.at("train_loss").get<double>(), e.at("val_iou").get<double>()});
+      c.result.history.push_back({e.at("epoch").get<int>(), e.at("train_loss").get<double>(), iou_or_nan(e.at("val_iou"))});
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(name + ": history: not the list a checkpoint holds (" + e.what() + ")");
@@ -247,7 +255,7 @@ TrainResult train(const fs::path& data_dir, const fs::path& out_model, const Tra
 
     const double iou = validate(model, frames, split.val);
     result.history.push_back({epoch, p.epoch_loss, iou});
-    if (result.best_epoch == 0 || iou > result.best_val_iou) {
+    if (better_epoch(result, iou)) {
       result.best_val_iou = iou;
       result.best_epoch = epoch;
       model.save(out_model);

@@ -13,9 +13,15 @@ namespace lavender::physics::detail {
 void check_joint_graph(const std::string& xml, const std::filesystem::path& file) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
-  if (doc.Error()) return;
+  if (xml.find('<') == std::string::npos) {
+    throw InputError(file.string() + ": not a URDF: no XML element in the file (a URDF is XML with a <robot> element)");
+  }
+  if (doc.Error()) {
+    throw InputError(file.string() + ": <robot>: not well-formed XML (line " + std::to_string(doc.ErrorRow()) + ": " +
+                     doc.ErrorDesc() + ")");
+  }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (robot == nullptr) return;
+  if (robot == nullptr) throw InputError(file.string() + ": XML without a <robot> element: not a URDF");
 
   struct Edge {
     std::string joint, parent;

@@ -12,8 +12,11 @@
 namespace lavender::physics::detail {
 
 // Throws InputError naming the file, the joint and the loop when the joints'
-// parent -> child links contain a cycle. XML that does not parse, or a joint
-// without a parent or a child, is left for urdfdom to report.
+// parent -> child links contain a cycle; naming the file, the line and
+// TinyXML's reason for text that is not XML (a YAML file given as the URDF:
+// urdfdom would only say "Error document empty."); and naming the file for
+// XML without a <robot> element. A joint without a parent or a child is left
+// for urdfdom to report.
 void check_joint_graph(const std::string& xml, const std::filesystem::path& file);
 
 }  // namespace lavender::physics::detail

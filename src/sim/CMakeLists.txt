@@ -4,8 +4,8 @@
 # - sim: scenarios, plans, the closed loop and batches of runs.
 lavender_module(sim_results
   FOLDER sim
-  HEADERS result.h metrics.h report.h plots.h regress.h sweep_report.h outline.h plan_reports.h shard.h
-  SOURCES result.cc metrics.cc report.cc plots.cc regress.cc sweep_report.cc outline.cc plan_reports.cc shard.cc
+  HEADERS result.h metrics.h report.h plots.h regress.h sweep_report.h outline.h plan_reports.h shard.h provenance.h
+  SOURCES result.cc metrics.cc report.cc plots.cc regress.cc sweep_report.cc outline.cc plan_reports.cc shard.cc provenance.cc
   DEPS lavender_field lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
   PRIVATE_DEPS lavender_io opencv_imgproc)
 lavender_module(sim

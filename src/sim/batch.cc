@@ -19,6 +19,7 @@
 
 #include "channel.h"
 #include "lavender/common/error.h"
+#include "lavender/sim/provenance.h"
 #include "lavender/sim/report.h"
 #include "worker_process.h"
 
@@ -52,6 +53,44 @@ RunResult parse_finished(const BatchItem& item, const std::string& payload) {
   return r;
 }
 
+// The settings of a run itself: its configuration without the keys that
+// describe the plan around it (how many runs, the sweep, names). A run is
+// the same run when these are the same, whatever else changed in the plan.
+nlohmann::json run_settings(nlohmann::json config) {
+  if (config.is_object()) {
+    for (const char* key : {"name", "description", "runs", "sweep", "corridors"}) config.erase(key);
+  }
+  return config;
+}
+
+// The first key path at which two configurations differ ("controller.v_max").
+std::string first_difference(const nlohmann::json& a, const nlohmann::json& b, const std::string& path = "") {
+  if (a.is_object() && b.is_object()) {
+    for (const auto& [key, value] : a.items()) {
+      const std::string at = path.empty() ? key : path + "." + key;
+      if (!b.contains(key)) return at;
+      if (const std::string d = first_difference(value, b.at(key), at); !d.empty()) return d;
+    }
+    for (const auto& [key, value] : b.items()) {
+      if (!a.contains(key)) return path.empty() ? key : path + "." + key;
+    }
+    return "";
+  }
+  return a == b ? "" : (path.empty() ? "(the whole configuration)" : path);
+}
+
+// Why a finished run is redone under --resume, or "" to keep it.
+std::string why_redo(const RunResult& stored, const RunPlan& plan) {
+  if (stored.software != software_json()) {
+    return "made by " + stored.software.dump() + ", this program is " + software_json().dump();
+  }
+  if (const std::string key = first_difference(run_settings(stored.config_used), run_settings(plan.config_used));
+      !key.empty()) {
+    return "its settings changed (" + key + ")";
+  }
+  return changed_inputs(stored.inputs, plan.inputs);
+}
+
 std::string signal_text(int signal) {
   return "signal " + std::to_string(signal) + ", " + strsignal(signal);
 }
@@ -66,9 +105,10 @@ class Progress {
       draw(0);
       return;
     }
-    std::fprintf(stderr, "[%zu/%zu] %s: %s%s, rmse %.3f m, path %.2f m, %.1f s simulated", done_, total_,
-                 item.label.c_str(), r.reason.c_str(), resumed ? " (resumed)" : "", r.metrics.rmse_m,
-                 r.metrics.path_m, r.sim_seconds);
+    char rmse[48] = "no rmse (no part of the row driven)";
+    if (r.metrics.rmse_samples > 0) std::snprintf(rmse, sizeof rmse, "rmse %.3f m", r.metrics.rmse_m);
+    std::fprintf(stderr, "[%zu/%zu] %s: %s%s, %s, path %.2f m, %.1f s simulated", done_, total_, item.label.c_str(),
+                 r.reason.c_str(), resumed ? " (resumed)" : "", rmse, r.metrics.path_m, r.sim_seconds);
     if (!resumed && r.outcome != Outcome::kError) std::fprintf(stderr, ", set-up %.0f ms", 1000 * r.timing.setup_s);
     std::fprintf(stderr, "\n");
   }
@@ -116,6 +156,7 @@ struct Batch::Impl {
   BatchOptions options;
   SegmenterFactory make_segmenter;
   std::vector<std::pair<std::size_t, RunResult>> resumed;
+  std::vector<std::pair<std::size_t, std::string>> redone;  // finished before, run again: why
   std::vector<std::size_t> todo;        // items to run, in list order
   std::vector<const RunPlan*> plans;    // their runs, for the workers' segmenters
   std::size_t next = 0;                 // the next of `todo` to hand out
@@ -130,18 +171,31 @@ struct Batch::Impl {
     for (std::size_t i = 0; i < items.size(); ++i) {
       const fs::path result_file = items[i].dir / "result.json";
       if (options.resume && fs::exists(result_file)) {
+        std::string why;
         try {
           RunResult r = read_result_json(result_file);
-          if (r.config_used == items[i].run->config_used) {
+          why = why_redo(r, *items[i].run);
+          if (why.empty()) {
             resumed.emplace_back(i, std::move(r));
             continue;
           }
-        } catch (const std::exception&) {
-          // An unreadable result is redone.
+        } catch (const std::exception& e) {
+          why = std::string("its result does not read back (") + e.what() + ")";
         }
+        redone.emplace_back(i, why);
       }
       todo.push_back(i);
       plans.push_back(items[i].run);
+    }
+  }
+
+  // A run that runs again keeps nothing of an earlier attempt (a bag or a
+  // video its settings no longer ask for).
+  void clear_todo_folders() const {
+    for (std::size_t i : todo) {
+      std::error_code ec;
+      if (!fs::is_directory(items[i].dir, ec)) continue;
+      for (const fs::directory_entry& e : fs::directory_iterator(items[i].dir)) fs::remove_all(e.path());
     }
   }
 
@@ -244,6 +298,8 @@ std::size_t Batch::to_run() const { return impl_->todo.size(); }
 void Batch::run(const ResultFn& on_result) {
   Impl& b = *impl_;
   Progress progress(b.items.size(), b.options.progress_bar);
+  for (const auto& [i, why] : b.redone) std::fprintf(stderr, "%s: redone: %s\n", b.items[i].label.c_str(), why.c_str());
+  b.clear_todo_folders();
   for (auto& [i, r] : b.resumed) {
     progress.finished(b.items[i], r, true);
     on_result(i, std::move(r), true);

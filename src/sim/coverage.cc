@@ -238,7 +238,7 @@ void finish_mission(Mission& m, RunResult& r, double rmse_spacing_m) {
     if (c.metrics.rmse_samples > 0) pooled.s_end_m += c.metrics.s_end_m - c.metrics.s_start_m;
   }
   for (const mission::Leg& leg : m.route.legs) length += leg.centerline.length();
-  pooled.rmse_m = pooled.rmse_samples > 0 ? std::sqrt(sum_sq / pooled.rmse_samples) : 0.0;
+  if (pooled.rmse_samples > 0) pooled.rmse_m = std::sqrt(sum_sq / pooled.rmse_samples);
   r.metrics = pooled;
   r.row_length_m = length;
   r.coverage = m.result;

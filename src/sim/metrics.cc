@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lavender::sim {
 
@@ -11,7 +12,7 @@ geometry::Projection locate(const geometry::Polyline2& centerline, const Eigen::
 
 void compute_rmse(const std::vector<Sample>& trajectory, double row_length_m, double spacing_m, Metrics& out) {
   out.rmse_spacing_m = spacing_m;
-  out.rmse_m = 0;
+  out.rmse_m = std::numeric_limits<double>::quiet_NaN();  // until a sample is taken
   out.rmse_samples = 0;
   out.max_abs_lateral_m = 0;
   if (trajectory.empty()) return;

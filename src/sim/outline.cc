@@ -1,6 +1,9 @@
 #include "lavender/sim/outline.h"
 
+#include <set>
+
 #include "lavender/common/error.h"
+#include "lavender/io/output_folder.h"
 
 namespace lavender::sim {
 namespace fs = std::filesystem;
@@ -25,6 +28,43 @@ std::string PlanOutline::title(std::size_t variant) const {
   std::string title = name;
   for (const auto& [key, value] : variants.at(variant).values) title += " " + key + "=" + value;
   return title;
+}
+
+void remove_entries_outside(const fs::path& out, const PlanOutline& outline) {
+  std::set<fs::path> keep;  // folders to keep, and the folders that hold them
+  for (std::size_t v = 0; v < outline.variants.size(); ++v) {
+    keep.insert(outline.variant_dir(out, v));
+    for (std::size_t r = 0; r < outline.variants[v].runs.size(); ++r) keep.insert(outline.run_dir(out, v, r));
+  }
+  std::set<fs::path> parents{out};
+  for (std::size_t v = 0; v < outline.variants.size(); ++v) parents.insert(outline.variant_dir(out, v));
+  for (const fs::path& parent : parents) {
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec)) continue;
+    for (const fs::path& entry : io::folder_entries(parent)) {
+      if (keep.count(entry) != 0 && fs::is_directory(entry, ec)) continue;
+      fs::remove_all(entry, ec);
+      if (ec) throw InputError(entry.string() + ": cannot remove (" + ec.message() + ")");
+    }
+  }
+}
+
+void check_resumable(const fs::path& out, const std::string& label) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec) || io::folder_entries(out).empty()) return;
+  const auto is_run = [&](const fs::path& dir) {
+    return fs::exists(dir / "result.json", ec) || fs::exists(dir / "error.txt", ec);
+  };
+  if (fs::exists(out / "summary.json", ec) || fs::exists(out / "shard.json", ec)) return;
+  for (const fs::path& entry : io::folder_entries(out)) {
+    if (!fs::is_directory(entry, ec)) continue;
+    if (is_run(entry)) return;
+    for (const fs::path& inner : io::folder_entries(entry)) {
+      if (fs::is_directory(inner, ec) && is_run(inner)) return;
+    }
+  }
+  throw InputError(label + ": --resume: the folder holds no results of lavender run (no summary.json, shard.json or "
+                   "run folder): give --replace to replace what it holds, or choose another folder");
 }
 
 json outline_json(const PlanOutline& o) {

@@ -12,7 +12,9 @@
 #include "lavender/field/generator.h"
 #include "lavender/field/spec.h"
 #include "lavender/mission/route.h"
+#include "lavender/field/models.h"
 #include "lavender/physics/urdf_model.h"
+#include "lavender/sim/provenance.h"
 
 namespace lavender::sim {
 namespace {
@@ -91,6 +93,8 @@ void apply_scenario_override(config::Document& doc, const std::string& assignmen
         world["set"] = YAML::Node(YAML::NodeType::Sequence);
         set.reset(world["set"]);
       }
+      // Its origin by its place in the list, for the world's messages.
+      doc.overridden["world.set[" + std::to_string(set.size()) + "]"] = origin + " " + assignment;
       set.push_back(rest);
       return;
     }
@@ -133,50 +137,114 @@ const std::vector<std::string> kRunSegmenters{"oracle", "colour", "nn"};
 // What only the files can tell, each file read once: that the world loads and
 // has the corridor, and that the URDF is a robot the physics can drive.
 struct FileChecks {
-  std::map<std::string, int> corridor_counts;  // by world file and overrides
-  std::set<std::string> urdfs;                 // loaded and found good
-  std::map<std::string, field::Field> layouts; // coverage: by world file and overrides
+  std::map<std::string, std::vector<std::filesystem::path>> urdfs;  // loaded and found good: their mesh files
+  std::map<std::string, field::Field> layouts; // by world file and overrides
+  std::map<std::string, std::vector<std::filesystem::path>> plant_files;  // by assets folder: catalogue, meshes
+  InputHasher hasher;
 };
 
-void check_world(const ScenarioParams& p, const RunPlan& run, const std::string& file,
-                 std::map<std::string, int>& corridor_counts) {
-  std::string key = p.world.file + "|";
-  for (const auto& o : p.world.set) key += o + ";";
-  auto it = corridor_counts.find(key);
-  if (it == corridor_counts.end()) {
-    const field::WorldSpec spec = field::load_world(p.world.file, p.world.set);
-    it = corridor_counts.emplace(key, spec.rows.count - 1).first;
+// Where each of world.set's overrides was written: a --set, a sweep, a run
+// list's entry or the scenario's own world.set.
+std::vector<std::string> world_set_origins(const config::Document& doc, std::size_t count) {
+  std::vector<std::string> origins;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string at = "world.set[" + std::to_string(i) + "]";
+    const auto it = doc.overridden.find(at);
+    origins.push_back(it != doc.overridden.end() ? it->second : doc.origin_of("world.set") + ": " + at);
   }
-  if (run.corridor < 0 || run.corridor >= it->second) {
-    throw InputError(file + ": corridors: " + run.id + " drives corridor " + std::to_string(run.corridor) + " but " +
-                     p.world.file + " has " + std::to_string(it->second) + " (0 to " + std::to_string(it->second - 1) + ")");
-  }
+  return origins;
 }
 
-// A coverage route planned on the world's layout (its geometry: the same
-// for every seed), so that a turn that does not fit stops the plan. Returns
-// the route's first corridor.
-int check_route(const ScenarioParams& p, const std::string& file, FileChecks& checks) {
+// The world's layout (its geometry: the same for every seed), loaded once
+// for each world file and overrides.
+const field::Field& layout_of(const ScenarioParams& p, const config::Document& doc, FileChecks& checks) {
   std::string key = p.world.file + "|";
   for (const auto& o : p.world.set) key += o + ";";
   auto it = checks.layouts.find(key);
   if (it == checks.layouts.end()) {
-    it = checks.layouts.emplace(key, field::generate_layout(field::load_world(p.world.file, p.world.set))).first;
+    const field::WorldSpec spec =
+        field::load_world(p.world.file, p.world.set, world_set_origins(doc, p.world.set.size()));
+    it = checks.layouts.emplace(key, field::generate_layout(spec)).first;
   }
-  return mission::plan_route(it->second, *p.coverage, file).legs.front().corridor;
+  return it->second;
+}
+
+// The run's corridor exists, and its start lies before the corridor's end
+// (a start at or past it would "reach the end" without driving).
+void check_world(const ScenarioParams& p, const config::Document& doc, const RunPlan& run, const std::string& file,
+                 FileChecks& checks) {
+  const field::Field& layout = layout_of(p, doc, checks);
+  const int count = static_cast<int>(layout.corridors.size());
+  if (run.corridor < 0 || run.corridor >= count) {
+    throw InputError(file + ": corridors: " + run.id + " drives corridor " + std::to_string(run.corridor) + " but " +
+                     p.world.file + " has " + std::to_string(count) + " (0 to " + std::to_string(count - 1) + ")");
+  }
+  const double length = layout.corridors[run.corridor].centerline.length();
+  if (!p.coverage && p.start.s_m >= length) {
+    char rule[160];
+    std::snprintf(rule, sizeof rule, "must be before the end of corridor %d (%.3f m along it), or the run drives nothing",
+                  run.corridor, length);
+    throw InputError(doc.origin_of("start.s_m") + ": start.s_m: " + rule + ", got " + config::describe(p.start.s_m));
+  }
+}
+
+// A coverage route planned on the world's layout, so that a turn that does
+// not fit stops the plan. Returns the route's first corridor.
+int check_route(const ScenarioParams& p, const config::Document& doc, const std::string& file, FileChecks& checks) {
+  return mission::plan_route(layout_of(p, doc, checks), *p.coverage, file).legs.front().corridor;
 }
 
 // The URDF parsed into the robot model (values and meshes checked there), so a
 // bad robot stops the plan instead of failing every run.
 // `origin` names where the key was set: the file, `--set`, or a run's set list.
-void check_robot(const ScenarioParams& p, const std::string& origin, std::set<std::string>& urdfs) {
+void check_robot(const ScenarioParams& p, const std::string& origin,
+                 std::map<std::string, std::vector<std::filesystem::path>>& urdfs) {
   if (urdfs.count(p.robot.urdf) != 0) return;
+  physics::RobotModel robot;
   try {
-    physics::load_urdf(p.robot.urdf);
+    robot = physics::load_urdf(p.robot.urdf);
   } catch (const InputError& e) {
     throw InputError(origin + ": robot.urdf: " + e.what());
   }
-  urdfs.insert(p.robot.urdf);
+  std::set<std::filesystem::path> meshes;
+  for (const physics::Link& link : robot.links) {
+    for (const physics::Shape& s : link.collisions) {
+      if (s.kind == physics::ShapeKind::kMesh) meshes.insert(s.mesh_file);
+    }
+    for (const physics::Visual& v : link.visuals) {
+      if (v.shape.kind == physics::ShapeKind::kMesh) meshes.insert(v.shape.mesh_file);
+    }
+  }
+  urdfs[p.robot.urdf].assign(meshes.begin(), meshes.end());
+}
+
+// The plant catalogue a world's fields are made from, and its mesh files.
+const std::vector<std::filesystem::path>& plant_files(const ScenarioParams& p, FileChecks& checks) {
+  const std::filesystem::path assets = field::assets_folder_for(p.world.file);
+  auto it = checks.plant_files.find(assets.string());
+  if (it == checks.plant_files.end()) {
+    std::set<std::filesystem::path> files;
+    for (const field::Model& m : field::load_models(assets).models) files.insert(m.lods.begin(), m.lods.end());
+    std::vector<std::filesystem::path> list{assets / "plants" / "models.yaml"};
+    list.insert(list.end(), files.begin(), files.end());
+    it = checks.plant_files.emplace(assets.string(), std::move(list)).first;
+  }
+  return it->second;
+}
+
+// Every file the run reads, hashed (provenance.h).
+nlohmann::json inputs_of(const ScenarioParams& p, const std::filesystem::path& scenario_file, FileChecks& checks) {
+  InputHasher& h = checks.hasher;
+  nlohmann::json list = nlohmann::json::array();
+  list.push_back(h.entry("scenario", scenario_file));
+  list.push_back(h.entry("world", p.world.file));
+  list.push_back(h.entry("urdf", p.robot.urdf));
+  for (const auto& mesh : checks.urdfs.at(p.robot.urdf)) list.push_back(h.entry("robot mesh", mesh));
+  const auto& plants = plant_files(p, checks);
+  list.push_back(h.entry("plant catalogue", plants.front()));
+  for (std::size_t i = 1; i < plants.size(); ++i) list.push_back(h.entry("plant mesh", plants[i]));
+  if (p.perception.segmenter == "nn") list.push_back(h.entry("model weights", p.perception.model));
+  return list;
 }
 
 void check_segmenter(const ScenarioParams& p, const std::string& origin) {
@@ -190,7 +258,7 @@ void check_segmenter(const ScenarioParams& p, const std::string& origin) {
 
 void check_files(const config::Document& doc, const RunPlan& run, const std::string& file, FileChecks& checks) {
   check_segmenter(run.params, doc.origin_of("perception.segmenter"));
-  check_world(run.params, run, file, checks.corridor_counts);
+  check_world(run.params, doc, run, file, checks);
   check_robot(run.params, doc.origin_of("robot.urdf"), checks.urdfs);
 }
 
@@ -255,9 +323,10 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
       run.config_used = config::to_json(run.params);
       find_run_files(run.params, doc, config::folder_of(scenario_file));
       // A coverage run starts in its route's first corridor.
-      if (run.params.coverage) run.corridor = check_route(run.params, file, checks);
+      if (run.params.coverage) run.corridor = check_route(run.params, doc, file, checks);
       run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
       check_files(doc, run, file, checks);
+      run.inputs = inputs_of(run.params, scenario_file, checks);
       variant.runs.push_back(std::move(run));
     }
     plan.variants.push_back(std::move(variant));

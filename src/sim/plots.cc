@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lavender/common/text.h"
 #include "lavender/io/plot.h"
 #include "lavender/sim/report.h"
 
@@ -246,7 +247,7 @@ cv::Mat coverage_field_panel(const field::Field& field, const RunResult& r, cons
       .xlabel("x [m]")
       .ylabel("y [m]")
       .title(r.id + ": " + std::to_string(c.corridors_completed) + "/" + std::to_string(c.corridors_planned) +
-             " corridors, " + std::to_string(c.turns) + " turns, headland " + fmt("%.0f", c.headland_time_s) + " s, " +
+             " corridors, " + count_of(c.turns, "turn") + ", headland " + fmt("%.0f", c.headland_time_s) + " s, " +
              run_line(r));
   std::vector<double> px, py, cr;
   for (const auto& p : field.plants) px.push_back(p.position.x()), py.push_back(p.position.y()), cr.push_back(p.canopy_radius_m);

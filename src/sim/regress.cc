@@ -153,7 +153,12 @@ Results load(const fs::path& path) {
     if (!fs::exists(file, ec)) file = path / "table.csv";
     if (!fs::exists(file, ec)) bad(path, "holds neither summary.json nor table.csv");
   }
-  return file.extension() == ".csv" ? from_table(file) : from_summary(file);
+  if (file.extension() == ".csv") return from_table(file);
+  if (file.extension() != ".json") {
+    bad(file, "lavender regress takes a results folder, its summary.json or its table.csv, not a " +
+                  (file.extension().empty() ? std::string("file without an extension") : file.extension().string() + " file"));
+  }
+  return from_summary(file);
 }
 
 std::string rmse_text(const std::optional<double>& v) {

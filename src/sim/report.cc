@@ -11,8 +11,10 @@
 #include "csv.h"
 #include "lavender_git_commit.h"
 #include "lavender/common/error.h"
+#include "lavender/common/text.h"
 #include "lavender/io/files.h"
 #include "lavender/sim/metrics.h"
+#include "lavender/sim/provenance.h"
 
 namespace lavender::sim {
 namespace {
@@ -384,6 +386,8 @@ json result_json(const RunResult& r) {
   j["metrics"] = m;
   j["timing"] = t;
   j["config_used"] = r.config_used;
+  j["inputs"] = r.inputs;
+  j["command"] = r.command;
   j["software"] = software_json();
   if (r.coverage) j["coverage"] = coverage_json(*r.coverage);
   return j;
@@ -414,6 +418,10 @@ RunResult parse_result_json(const std::string& text, const std::filesystem::path
   // Results written before the set-up was split have its total only.
   if (top.at("timing").contains("setup")) visit_setup_parts(r.timing.setup, FieldReader(file, timing.at("setup"), "timing.setup."));
   r.config_used = top.at("config_used");
+  // Older results lack these: null, which --resume takes as "unknown".
+  r.inputs = j.value("inputs", json());
+  r.command = j.value("command", json());
+  r.software = j.value("software", json());
   if (j.contains("coverage")) r.coverage = read_coverage(file, top.at("coverage"));
   return r;
 }
@@ -492,6 +500,18 @@ json summary_json(const std::vector<RunResult>& runs, const json& config_given, 
                  {"seconds", seconds},
                  {"setup_seconds", setup_parts},
                  {"setup_ms_median", setup_ms.empty() ? json() : json(median(setup_ms))}};
+  // What the runs were made from (provenance.h), and by which commands
+  // (one, or one per shard after a merge).
+  std::vector<json> input_lists;
+  json commands = json::array();
+  for (const RunResult* r : by_index(runs)) {
+    input_lists.push_back(r->inputs);
+    if (!r->command.is_null() && std::find(commands.begin(), commands.end(), r->command) == commands.end()) {
+      commands.push_back(r->command);
+    }
+  }
+  j["inputs"] = merged_inputs(input_lists);
+  j["commands"] = commands;
   j["software"] = software_json();
   return j;
 }
@@ -503,19 +523,24 @@ std::string table_markdown(const std::vector<RunResult>& runs, const std::string
   if (!title.empty()) out << "### " << md_cell(title) << "\n\n";
   out << "| Test number | Test type | Path length [m] | RMSE [m] | Result |\n";
   out << "| --- | --- | ---: | ---: | --- |\n";
-  double spacing = 0;
   for (const RunResult* r : order) {
     out << "| test " << r->index + 1 << " | " << md_cell(r->type) << " | " << fixed(r->metrics.path_m, 2) << " | "
         << (has_rmse(*r) ? fixed(r->metrics.rmse_m, 3) : "–") << " | " << md_cell(r->reason) << " |\n";
-    if (has_rmse(*r)) spacing = r->metrics.rmse_spacing_m;
   }
   const std::string rmse = st.rmse_runs > 0 ? fixed(st.rmse_mean_m, 3) + " ± " + fixed(st.rmse_std_m, 3) : "–";
   out << "| overall | " << md_cell(common_type(order)) << " | " << fixed(st.total_path_m, 2) << " | " << rmse
       << " | " << success_rate_text(st.successes, st.runs) << " |\n\n";
-  out << "RMSE: lateral error to the corridor centerline, sampled every " << fixed(spacing, 3)
+  if (order.empty()) {
+    out << "No runs.\n";
+    return out.str();
+  }
+  // The sampling is the plan's (monitors), the same for every run; a run
+  // that failed before its first frame has it as well.
+  out << "RMSE: lateral error to the corridor centerline, sampled every " << fixed(order.front()->metrics.rmse_spacing_m, 3)
       << " m of arc length over the part of the row each run drove. Overall: mean ± sample standard deviation "
          "(n − 1) over the "
-      << st.rmse_runs << " of " << st.runs << " runs that drove part of the row, failed runs included.\n";
+      << st.rmse_runs << " of " << st.runs << " run" << (st.runs == 1 ? "" : "s")
+      << " that drove part of the row, failed runs included.\n";
   for (const RunResult* r : order) {
     if (r->coverage) out << "\n" << corridor_table_markdown(*r);
   }
@@ -527,7 +552,7 @@ std::string corridor_table_markdown(const RunResult& r) {
   if (!r.coverage) return "";
   const CoverageResult& c = *r.coverage;
   out << "#### test " << r.index + 1 << " (" << md_cell(r.id) << "): " << c.corridors_completed << "/"
-      << c.corridors_planned << " corridors, " << c.turns << " turns, headland " << fixed(c.headland_time_s, 1)
+      << c.corridors_planned << " corridors, " << count_of(c.turns, "turn") << ", headland " << fixed(c.headland_time_s, 1)
       << " s, collisions " << c.collisions << (c.failed_phase.empty() ? "" : ", failed in the " + c.failed_phase + " phase")
       << "\n\n";
   out << "| Corridor | Direction | Path length [m] | RMSE [m] | Entry lateral [m] | Entry heading [deg] | Turn into it [s] | Result |\n";

@@ -56,6 +56,9 @@ RunResult named_result(const RunPlan& plan) {
   r.seed = plan.seed;
   r.corridor = plan.corridor;
   r.config_used = plan.config_used;
+  r.inputs = plan.inputs;
+  r.command = plan.command;
+  r.metrics.rmse_spacing_m = plan.params.loop.rmse_spacing_m;  // a run that fails before driving has it too
   return r;
 }
 

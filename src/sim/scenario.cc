@@ -38,6 +38,11 @@ void ScenarioParams::validate(const config::Checker& c) const {
            loop.camera_rate_hz);
   }
   if (start.s_m < 0) c.fail("start.s_m", "must be >= 0", start.s_m);
+  // results/<name>/: one folder, never a path out of results/.
+  if (name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos ||
+      name.find('\0') != std::string::npos) {
+    c.fail("name", "must be a plain folder name (no '/', not '.' or '..')", name);
+  }
 }
 
 }  // namespace lavender::sim

@@ -5,7 +5,9 @@
 #include <map>
 
 #include "lavender/common/error.h"
+#include "lavender/common/text.h"
 #include "lavender/io/files.h"
+#include "lavender/sim/provenance.h"
 #include "lavender/sim/report.h"
 
 namespace lavender::sim {
@@ -73,7 +75,8 @@ json shard_json(const ShardManifest& m) {
           {"plan_hash", m.plan_hash},
           {"software", m.software},
           {"shard", {{"k", m.shard.k}, {"n", m.shard.n}}},
-          {"command", {{"scenario", m.scenario}, {"sets", m.sets}}}};
+          {"command", {{"scenario", m.scenario}, {"sets", m.sets}}},
+          {"inputs", m.inputs}};
 }
 
 ShardManifest read_shard_json(const fs::path& file) {
@@ -104,6 +107,7 @@ ShardManifest read_shard_json(const fs::path& file) {
     if (!s.is_string()) throw InputError(file.string() + ": command.sets: must hold strings");
     m.sets.push_back(s.get<std::string>());
   }
+  m.inputs = j.value("inputs", json());
   return m;
 }
 
@@ -135,6 +139,9 @@ std::vector<Shard> read_shards(const std::vector<fs::path>& dirs) {
     }
     if (s.manifest.software != first.manifest.software) {
       differ("program versions (" + first.manifest.software.dump() + " vs " + s.manifest.software.dump() + ")");
+    }
+    if (const std::string changed = changed_inputs(first.manifest.inputs, s.manifest.inputs); !changed.empty()) {
+      differ("inputs: " + changed);
     }
     if (s.manifest.shard.n != first.manifest.shard.n) {
       differ("splits (" + std::to_string(first.manifest.shard.n) + " vs " + std::to_string(s.manifest.shard.n) +
@@ -191,7 +198,7 @@ std::string merge_report(const std::vector<Shard>& shards, const Merge& merge) {
   for (const auto& [k, count] : owners) {
     out += "  ";
     out += shard_command(m, {k, m.shard.n}, folder_of_shard(shards, k));
-    out += "   # " + std::to_string(count) + " run(s)\n";
+    out += "   # " + count_of(count, "run") + "\n";
   }
   if (!merge.duplicated.empty()) out += "a run must come from one shard folder only: leave the extra folders out\n";
   return out;
@@ -203,7 +210,13 @@ std::vector<VariantResult> merged_results(const std::vector<Shard>& shards, cons
   for (std::size_t v = 0; v < variants.size(); ++v) variants[v].values = outline.variants[v].values;
   for (const MergedRun& run : merge.runs) {
     if (run.found_in.size() != 1) throw std::logic_error("merged_results: the merge is not complete");
-    RunResult r = read_result_json(run.found_in.front() / "result.json");
+    const fs::path file = run.found_in.front() / "result.json";
+    RunResult r = read_result_json(file);
+    const json& made_by = shards.front().manifest.software;  // every shard's: read_shards checked
+    if (r.software != made_by) {
+      throw InputError(file.string() + ": software: made by " + r.software.dump() + ", but its shard by " + made_by.dump() +
+                       ": run it again with the shard's command (see lavender merge's report)");
+    }
     if (r.id != run.id || r.seed != run.seed) {
       throw InputError((run.found_in.front() / "result.json").string() + ": holds run " + r.id + " (seed " +
                        std::to_string(r.seed) + "), not " + run.id + " (seed " + std::to_string(run.seed) + ")");

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "csv.h"
+#include "lavender/common/text.h"
 #include "lavender/io/plot.h"
 #include "lavender/sim/report.h"
 
@@ -38,7 +39,9 @@ std::optional<double> as_number(const std::string& s) {
   return x;
 }
 
-std::string file_name(const std::string& key) {
+}  // namespace
+
+std::string sweep_picture_name(const std::string& key) {
   std::string name = "sweep_" + key + ".png";
   for (char& c : name) {
     const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
@@ -46,8 +49,6 @@ std::string file_name(const std::string& key) {
   }
   return name;
 }
-
-}  // namespace
 
 std::string sweep_csv(const std::vector<VariantResult>& variants) {
   // Appended cell by cell: GCC 12 warns falsely (-Wrestrict) on `"," + string`.
@@ -105,7 +106,7 @@ std::vector<std::pair<std::string, cv::Mat>> sweep_plots(const std::vector<Varia
   for (const auto& key : keys) {
     if (!numeric(key)) continue;
     io::Plot top(900, 380), bottom(900, 300);
-    top.title("sweep over " + key + " (" + std::to_string(variants.size()) + " variants)")
+    top.title("sweep over " + key + " (" + count_of(static_cast<long long>(variants.size()), "variant") + ")")
         .ylabel("RMSE [m], mean +/- std")
         .xlabel(key)
         .legend(legend);
@@ -132,7 +133,7 @@ std::vector<std::pair<std::string, cv::Mat>> sweep_plots(const std::vector<Varia
       bottom.line(x, rate, {groups.size() > 1 ? colour : io::colour::kGreen, 1, false})
           .scatter(x, rate, groups.size() > 1 ? colour : io::colour::kGreen, 4, groups[g]);
     }
-    out.emplace_back(file_name(key), io::stack_vertical({top.render(), bottom.render()}));
+    out.emplace_back(sweep_picture_name(key), io::stack_vertical({top.render(), bottom.render()}));
   }
   return out;
 }

@@ -118,9 +118,13 @@ class VideoRecorder final : public sim::RunRecorder {
       return;
     }
     if (stage != sim::Stage::kDecide || !run.camera_tick) return;
+    // Headland frames have no mask (nothing segments them): they are drawn
+    // over an empty one of the perception size, so every frame has one size.
+    const cv::Size perception(run.params.perception.width, run.params.perception.height);
+    const cv::Mat mask = run.mask.empty() ? cv::Mat::zeros(perception, CV_8UC1) : run.mask;
     cv::Mat rgb;
-    cv::resize(run.frame.rgb, rgb, run.mask.size(), 0, 0, cv::INTER_AREA);
-    const cv::Mat decision = replay::draw_decision(rgb, run.mask, run.decision, run.params.controller);
+    cv::resize(run.frame.rgb, rgb, perception, 0, 0, cv::INTER_AREA);
+    const cv::Mat decision = replay::draw_decision(rgb, mask, run.decision, run.params.controller);
     cv::Mat frame(size_, CV_8UC3, kColour.background);
     decision.copyTo(frame(cv::Rect(0, 0, decision.cols, decision.rows)));
     const cv::Mat top = top_->draw(path_, run.physics->robot_state().pose);

@@ -11,3 +11,18 @@ lavender_test(run_cli_test SOURCES run_cli_test.cc DEPS lavender_testing)
 
 # Sharded sweeps and lavender merge.
 lavender_test(merge_cli_test SOURCES merge_cli_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
+
+# One rule for output folders: refused when they hold something, --replace, locks, path lengths.
+lavender_test(output_folder_cli_test SOURCES output_folder_cli_test.cc DEPS lavender_testing GTest::gmock)
+
+# Features together: {one row, coverage} x {plain, bag, video, both} x {paper, robust} x {oracle, nn}, with shards and --resume.
+lavender_test(feature_matrix_test SOURCES feature_matrix_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
+
+# Bad values refused before any work, absent numbers as absent, messages that blame what was changed.
+lavender_test(input_checks_cli_test SOURCES input_checks_cli_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
+
+# Results name their inputs; --resume and merge act on what changed.
+lavender_test(provenance_cli_test SOURCES provenance_cli_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
+
+# Figures the docs quote from committed results match those results.
+lavender_test(docs_figures_test SOURCES docs_figures_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)

@@ -113,7 +113,7 @@ TEST_F(MergeCli, AShardKilledPartWayIsNamedAndItsCommandCompletesTheResult) {
   const fs::path merged = dir_ / "killed" / "merged";
   const auto incomplete = run_lavender("merge" + folders + " --out " + merged.string());
   EXPECT_EQ(incomplete.status, 1) << incomplete.err;
-  EXPECT_THAT(incomplete.err, HasSubstr("1 of 6 run(s) missing"));
+  EXPECT_THAT(incomplete.err, HasSubstr("1 of 6 runs missing"));
   EXPECT_THAT(incomplete.err, HasSubstr("missing: variant_002/run_00_seed_1 (seed 1, shard 2)"));
   EXPECT_FALSE(fs::exists(merged));
   // The command the merge printed, run as printed (but for the program's path).

@@ -74,7 +74,7 @@ stop_daemon() {  # name pid: SIGTERM, wait up to 15 s, then SIGKILL; reaps it
 
 show_logs() {
   local f
-  for f in "$tmp"/log/* "$tmp"/sharded/slurm/*.out; do
+  for f in "$tmp"/log/* "$tmp"/sharded/shards/slurm/*.out; do
     [ -s "$f" ] || continue
     echo "----- ${f#"$tmp"/} (last 40 lines)"
     tail -n 40 "$f"

@@ -69,6 +69,10 @@ class Checker {
     fail_at(doc_, join_path(path_, key), rule, describe(got));
   }
   const std::string& path() const { return path_; }
+  // Another key a rule compares with, for its message: "rows.length_m (0.3 m)",
+  // plus where that key was set when an override set it, so that a rule broken
+  // by a --set names the --set and not only the file.
+  std::string other(const std::string& key, const std::string& shown) const;
 
  private:
   const Document& doc_;

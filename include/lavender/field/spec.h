@@ -142,8 +142,11 @@ struct WorldSpec {
 // scale), the figure the pitch is checked against.
 double max_canopy_diameter_m(const PlantsSpec& plants);
 
-// Reads a world file with `--set` overrides applied; throws InputError
-// "file: key.path: rule, got value" for any bad or unknown key.
-WorldSpec load_world(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+// Reads a world file with overrides ("rows.pitch_m=1.4") applied; throws
+// InputError "file: key.path: rule, got value" for any bad or unknown key,
+// naming an overridden key by its origin: origins[i] for overrides[i]
+// (a scenario's "--set world.rows.pitch_m=1.4"), "--set" past their end.
+WorldSpec load_world(const std::filesystem::path& file, const std::vector<std::string>& overrides = {},
+                     const std::vector<std::string>& origins = {});
 
 }  // namespace lavender::field

@@ -40,6 +40,10 @@ void check_input_folder(const std::filesystem::path& dir, std::string_view what 
 // (<reason>)".
 void create_output_folder(const std::filesystem::path& dir, const std::string& label);
 
+// The SHA-256 of a file's content as 64 hex digits (what sha256sum prints).
+// Throws InputError as check_input_file does, or naming the read that failed.
+std::string sha256_of_file(const std::filesystem::path& file);
+
 // Writes `content` to `file` atomically, creating parent folders. Throws
 // InputError naming the file and the reason when it cannot.
 void write_file_atomic(const std::filesystem::path& file, std::string_view content);

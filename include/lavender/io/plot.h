@@ -99,6 +99,12 @@ class Plot {
   Plot& add(Series s);
   Ranges ranges() const;
   int legend_rows() const;
+  // Layout with a given left margin, and the margin the y tick labels need.
+  int legend_rows_at(int left) const;
+  int height_at(int left) const;
+  cv::Rect area_at(int left) const;
+  int left_margin() const;
+  std::vector<double> y_ticks(int area_height) const;
   int height() const;
 
   int width_, height_;

@@ -41,6 +41,18 @@ struct PlanOutline {
   std::string title(std::size_t variant) const;
 };
 
+// Removes what `out` holds beyond the plan's run folders (and, in a sweep,
+// its variant folders): an earlier plan's runs and reports, which a resumed
+// run would otherwise leave beside its own. The reports are written again
+// from the runs. The folder's lock file (io/output_folder.h) stays.
+void remove_entries_outside(const std::filesystem::path& out, const PlanOutline& outline);
+
+// Throws InputError unless `out` is absent, empty, or holds what lavender
+// run writes (summary.json, shard.json, or a run's result.json or error.txt
+// one or two folders down): --resume removes what the plan does not write,
+// and must never do so in a folder of other files.
+void check_resumable(const std::filesystem::path& out, const std::string& label);
+
 nlohmann::json outline_json(const PlanOutline& outline);
 // Throws InputError naming `file` and the key when `j` is not an outline_json.
 PlanOutline outline_from_json(const nlohmann::json& j, const std::filesystem::path& file);

@@ -3,6 +3,8 @@
 // regress.h.
 #pragma once
 
+#include <limits>
+
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -73,7 +75,8 @@ struct Event {
 };
 
 struct Metrics {
-  double rmse_m = 0;              // lateral error sampled at uniform arc length
+  double rmse_m = std::numeric_limits<double>::quiet_NaN();  // lateral error sampled at uniform arc length;
+                                  // NaN (null in JSON) when no sample was taken: nothing of the row driven
   double rmse_spacing_m = 0.05;   // the arc-length step of that sampling
   int rmse_samples = 0;
   double s_start_m = 0, s_end_m = 0;  // the part of the row that was driven
@@ -167,6 +170,9 @@ struct RunResult {
   std::vector<Sample> trajectory;
   std::vector<Event> events;
   nlohmann::json config_used;     // the run's full configuration, defaults filled in
+  nlohmann::json inputs;          // the files it read: [{role, path, sha256}] (provenance.h); null if unknown
+  nlohmann::json command;         // the command line that planned it: ["lavender", "run", ...]; null if unknown
+  nlohmann::json software;        // who made it ({name, version, commit}); written as this program, read back as stored
   std::optional<CoverageResult> coverage;  // coverage runs only
 };
 

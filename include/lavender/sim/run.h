@@ -62,6 +62,8 @@ struct RunPlan {
   int corridor = 0;
   ScenarioParams params;            // this run's settings, its `set` applied
   nlohmann::json config_used;       // params as JSON, defaults filled in
+  nlohmann::json inputs;            // the files it reads, hashed (provenance.h)
+  nlohmann::json command;           // the command line that planned it, or null
 };
 
 // A result that names its run (index, id, type, seed, corridor, configuration)

@@ -42,6 +42,7 @@ struct ShardManifest {
   ShardSpec shard;
   std::string scenario;         // the scenario as given to `lavender run`
   std::vector<std::string> sets;  // its --set arguments
+  nlohmann::json inputs;        // the files the plan reads (provenance.h); null in shards written before
 };
 
 nlohmann::json shard_json(const ShardManifest& m);

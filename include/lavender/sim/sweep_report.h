@@ -34,4 +34,7 @@ std::string sweep_csv(const std::vector<VariantResult>& variants);
 // every picture draws one series per group, side by side, with a legend.
 std::vector<std::pair<std::string, cv::Mat>> sweep_plots(const std::vector<VariantResult>& variants);
 
+// "sweep_<key>.png" with characters outside [A-Za-z0-9._-] as '_'.
+std::string sweep_picture_name(const std::string& key);
+
 }  // namespace lavender::sim
