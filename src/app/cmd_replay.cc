@@ -1,6 +1,7 @@
 // lavender replay DIR|BAG: segmentation and the controller on recorded
 // frames (a folder, or a ROS bag's image topics), one JSON object per frame
 // on standard output; lavender export-bag BAG: a bag's frames as a folder.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -28,10 +29,12 @@ namespace {
 struct ReplayConfig {
   control::ControllerParams controller;
   perception::PerceptionParams perception;
-  // The recording camera's calibration (controller.mode: robust reads it).
+  // The recording camera's calibration (controller.mode: robust reads it);
+  // a bag's camera_info and /tf_static replace it.
   render::CameraParams camera;
-  // Frames are this far apart: recordings carry no wheel odometry, so the
-  // robust follower takes the robot to have moved as it commanded.
+  // Frames are this far apart: a folder (or a bag without /odom) carries no
+  // wheel odometry, so the robust follower takes the robot to have moved as
+  // it commanded.
   double frame_rate_hz = 15.0;
   template <class V>
   void visit(V& v) {
@@ -74,6 +77,21 @@ bag::Topics topics_of(const Args& args) {
   return t;
 }
 
+// The configuration options of replay and export-bag (which reads
+// controller.depth_threshold_m of the replay the folder is for).
+ArgParser& config_options(ArgParser& parser) {
+  return parser.option("--config", "FILE", "YAML file with controller:, perception: and camera: sections")
+      .repeated("--set", "KEY=VALUE", "override one key, e.g. controller.window=5");
+}
+
+config::Document config_document(const Args& args) {
+  config::Document doc = args.value("--config") ? config::load_file(*args.value("--config"), "config file")
+                                                : config::from_string("{}", "(defaults)");
+  if (const auto s = args.value("--segmenter")) config::apply_override(doc, "perception.segmenter=" + *s);
+  config::apply_overrides(doc, args.values("--set"));
+  return doc;
+}
+
 // A bag by its name, or by ROS 1's magic line (a bag renamed); anything else
 // is taken for a folder and refused as one.
 bool is_bag(const std::filesystem::path& input) {
@@ -88,6 +106,9 @@ bool is_bag(const std::filesystem::path& input) {
 // Frames in order, each loaded at the perception size when asked for.
 struct Frames {
   std::vector<long long> index;
+  std::vector<bool> masked;                               // the frame has a recorded mask
+  std::vector<std::optional<geometry::Pose2>> odometry;   // empty: none recorded
+  std::optional<bag::Calibration> calibration;            // a bag's
   std::function<perception::Frame(std::size_t)> load;
 };
 
@@ -96,7 +117,10 @@ Frames folder_frames(const std::filesystem::path& dir, const replay::RecordingNe
   // Every frame is read once before any output, so bad input fails before work starts.
   for (const auto& f : *files) replay::load_frame(f, needs, w, h);
   Frames out;
-  for (const auto& f : *files) out.index.push_back(f.index);
+  for (const auto& f : *files) {
+    out.index.push_back(f.index);
+    out.masked.push_back(f.mask.has_value());
+  }
   out.load = [files, needs, w, h](std::size_t i) { return replay::load_frame((*files)[i], needs, w, h); };
   return out;
 }
@@ -107,15 +131,44 @@ Frames bag_frames(const std::filesystem::path& file, const bag::Topics& topics, 
   auto frames = std::make_shared<bag::BagFrames>(file, topics, bag::FrameNeeds{.rgb = needs.rgb, .mask = needs.mask});
   if (frames->unpaired() > 0) {
     std::cerr << "lavender replay: " << file.string() << ": " << frames->unpaired()
-              << " frame(s) without a partner within half a frame period skipped\n";
+              << " frame(s) without a depth image within half a frame period skipped\n";
   }
   Frames out;
-  for (std::size_t i = 0; i < frames->size(); ++i) out.index.push_back(static_cast<long long>(i));
+  bool odometry = false;
+  for (std::size_t i = 0; i < frames->size(); ++i) {
+    out.index.push_back(static_cast<long long>(i));
+    out.masked.push_back(frames->masked(i));
+    out.odometry.push_back(frames->odometry(i));
+    odometry = odometry || out.odometry.back();
+  }
+  if (!odometry) out.odometry.clear();
+  out.calibration = frames->calibration();
   out.load = [frames, w, h](std::size_t i) {
     const perception::Frame f = frames->load(i);
     return replay::fit_frame(f.rgb, f.depth_m, f.mask, w, h);
   };
   return out;
+}
+
+// The controller's camera: a bag's calibration where it has one (a camera.*
+// key it replaces is refused rather than ignored), else camera.*.
+control::CameraGeometry replay_camera(const ReplayConfig& cfg, const config::Document& doc, const Frames& frames,
+                                      const std::filesystem::path& input, int w, int h) {
+  if (!frames.calibration) return sim::controller_camera(cfg.camera, w, h);
+  const bag::Calibration& c = *frames.calibration;
+  std::vector<std::string> replaced = {"camera.width", "camera.height", "camera.hfov_deg", "camera.vfov_deg"};
+  if (c.base_from_camera) replaced.push_back("camera.mount");
+  for (const auto& key : replaced) {
+    if (!config::find(doc.root, key).IsDefined()) continue;
+    std::string named = key, origin = doc.origin_of(key);
+    for (const auto& [path, from] : doc.overridden) {
+      if (path.rfind(key, 0) == 0) named = path, origin = from;  // camera.mount.pitch_deg, say
+    }
+    throw InputError(origin + ": " + named + ": " + input.string() +
+                     " has the camera's calibration (camera_info, /tf_static), which replay reads instead");
+  }
+  const render::Intrinsics k{c.width, c.height, c.fx, c.fy, c.cx, c.cy};
+  return sim::controller_camera(k, c.base_from_camera.value_or(render::base_from_camera(cfg.camera.mount)), w, h);
 }
 
 }  // namespace
@@ -125,19 +178,14 @@ int cmd_replay(const Argv& argv) {
                             "frames (NNNNNN_rgb.png, NNNNNN_depth.png in 16-bit mm, NNNNNN_mask.png)\n"
                             "in index order, or on a ROS bag's colour and depth images paired by stamp,\n"
                             "printing one JSON object per frame.");
-  const auto args = topic_options(parser)
+  const auto args = config_options(topic_options(parser))
                         .positional("DIR|BAG", "folder of recorded frames, or a ROS 1 bag (.bag)")
                         .option("--segmenter", "mask|colour|nn", "how masks are made (default: perception.segmenter, nn)")
-                        .option("--config", "FILE", "YAML file with controller: and perception: sections")
-                        .repeated("--set", "KEY=VALUE", "override one key, e.g. controller.window=5")
                         .option("--overlay", "DIR", "write a picture of each frame's decision there")
                         .parse(argv);
   if (!args) return kExitOk;
 
-  config::Document doc = args->value("--config") ? config::load_file(*args->value("--config"), "config file")
-                                                 : config::from_string("{}", "(defaults)");
-  if (const auto s = args->value("--segmenter")) config::apply_override(doc, "perception.segmenter=" + *s);
-  config::apply_overrides(doc, args->values("--set"));
+  const config::Document doc = config_document(*args);
   const auto cfg = config::read_document<ReplayConfig>(doc);
   if (cfg.perception.segmenter == "oracle") {
     throw InputError("perception.segmenter: oracle needs rendered labels; for recorded masks use mask");
@@ -155,15 +203,34 @@ int cmd_replay(const Argv& argv) {
   }
   const Frames frames = bag_input ? bag_frames(input, topics_of(*args), needs, w, h) : folder_frames(input, needs, w, h);
 
+  // Frames recorded without a mask (a coverage run's leave and headland:
+  // nothing segmented there, another controller drove) are not the row
+  // follower's; the loop gave each corridor a new follower, so after such a
+  // stretch replay starts a new one too.
+  const bool skip_unmasked = needs.mask;
+  const auto unmasked = static_cast<std::size_t>(std::count(frames.masked.begin(), frames.masked.end(), false));
+  if (skip_unmasked && unmasked > 0) {
+    std::cerr << "lavender replay: " << input.string() << ": " << unmasked
+              << " frame(s) without a mask skipped (recorded where nothing segmented, e.g. a coverage run's "
+                 "headland); the row follower starts anew after each such stretch\n";
+  }
+
   auto segmenter = make_segmenter(cfg.perception);
-  control::RowFollower controller(cfg.controller, sim::controller_camera(cfg.camera, w, h));
-  geometry::Pose2 moved;  // as commanded: what the robust follower takes for odometry
+  const control::CameraGeometry camera = replay_camera(cfg, doc, frames, input, w, h);
+  std::optional<control::RowFollower> controller;
+  geometry::Pose2 moved;  // as commanded: what the robust follower takes for odometry without a recorded one
   const auto overlay_dir = args->value("--overlay");
   if (overlay_dir) io::create_output_folder(*overlay_dir, "--overlay " + *overlay_dir);
   for (std::size_t i = 0; i < frames.index.size(); ++i) {
+    if (skip_unmasked && !frames.masked[i]) {
+      controller.reset();
+      continue;
+    }
+    if (!controller) controller.emplace(cfg.controller, camera), moved = {};
     const perception::Frame frame = frames.load(i);
     const cv::Mat mask = segmenter->segment(frame);
-    const control::Decision decision = controller.step(mask, frame.depth_m, moved);
+    const control::Decision decision =
+        controller->step(mask, frame.depth_m, frames.odometry.empty() ? std::optional(moved) : frames.odometry[i]);
     const double dt = 1.0 / cfg.frame_rate_hz;
     moved.x += decision.command.v * dt * std::cos(moved.yaw + 0.5 * decision.command.omega * dt);
     moved.y += decision.command.v * dt * std::sin(moved.yaw + 0.5 * decision.command.omega * dt);
@@ -182,20 +249,29 @@ int cmd_replay(const Argv& argv) {
 
 int cmd_export_bag(const Argv& argv) {
   ArgParser parser("export-bag", "Writes a ROS bag's camera frames as a replay folder: NNNNNN_rgb.png,\n"
-                                 "NNNNNN_depth.png (16-bit mm) and NNNNNN_mask.png when the bag has masks,\n"
-                                 "colour and depth paired by stamp as lavender replay pairs them.");
-  const auto args = topic_options(parser)
+                                 "NNNNNN_depth.png (16-bit mm) and NNNNNN_mask.png where the bag has a mask,\n"
+                                 "the frames without one in no_mask.txt, colour and depth paired by stamp as\n"
+                                 "lavender replay pairs them. Depth is rounded to the mm keeping each pixel on\n"
+                                 "its side of controller.depth_threshold_m (--config, --set: as for the replay).");
+  const auto args = config_options(topic_options(parser))
                         .positional("BAG", "a ROS 1 bag")
                         .option("--out", "DIR", "the folder to write (created; must be empty if it exists)")
                         .parse(argv);
   if (!args) return kExitOk;
   const auto out = args->value("--out");
   if (!out) throw InputError("export-bag: --out DIR is required");
+  const auto cfg = config::read_document<ReplayConfig>(config_document(*args));
   const bag::BagFrames frames(args->positional()[0], topics_of(*args), {});
   io::create_output_folder(*out, "--out " + *out);
-  const std::size_t n = bag::export_frames(frames, *out);
-  std::cerr << "lavender export-bag: " << n << " frame(s) in " << *out;
-  if (frames.unpaired() > 0) std::cerr << ", " << frames.unpaired() << " without a partner skipped";
+  bag::export_frames(frames, *out, cfg.controller.depth_threshold_m);
+  std::vector<long long> unmasked;
+  for (std::size_t i = 0; frames.has_mask() && i < frames.size(); ++i) {
+    if (!frames.masked(i)) unmasked.push_back(static_cast<long long>(i));
+  }
+  replay::write_no_mask_list(*out, unmasked);
+  std::cerr << "lavender export-bag: " << frames.size() << " frame(s) in " << *out;
+  if (!unmasked.empty()) std::cerr << ", " << unmasked.size() << " without a mask (" << replay::kNoMaskList << ")";
+  if (frames.unpaired() > 0) std::cerr << ", " << frames.unpaired() << " without a depth image skipped";
   std::cerr << "\n";
   return kExitOk;
 }

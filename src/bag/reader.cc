@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -87,6 +89,28 @@ double half_period(const Stream& s) {
   return dt[dt.size() / 2] / 2;
 }
 
+// The planar pose of an odometry message: the yaw as the recorder stored it
+// (ros_io::exact_rotation), else the quaternion's yaw.
+geometry::Pose2 planar(const ros_io::Transform& t) {
+  const Eigen::Quaterniond& q = t.rotation;
+  const double yaw = ros_io::axis_angle(q, 2).value_or(
+      std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z())));
+  return {t.translation.x(), t.translation.y(), yaw};
+}
+
+// The pose at `t`: the message of that stamp, else interpolated between the
+// two around it; none outside the messages' span.
+std::optional<geometry::Pose2> pose_at(const std::vector<ros_io::StampedPose>& odom, double t) {
+  const auto it = std::lower_bound(odom.begin(), odom.end(), t,
+                                   [](const ros_io::StampedPose& p, double x) { return p.stamp_s < x; });
+  if (it != odom.end() && it->stamp_s == t) return planar(it->frame_from_child);
+  if (it == odom.begin() || it == odom.end()) return std::nullopt;
+  const geometry::Pose2 a = planar(std::prev(it)->frame_from_child), b = planar(it->frame_from_child);
+  const double f = (t - std::prev(it)->stamp_s) / (it->stamp_s - std::prev(it)->stamp_s);
+  return geometry::Pose2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
+                         geometry::wrap_angle(a.yaw + f * geometry::wrap_angle(b.yaw - a.yaw))};
+}
+
 }  // namespace
 
 struct BagFrames::Impl {
@@ -97,9 +121,58 @@ struct BagFrames::Impl {
     double stamp_s;
     std::optional<std::size_t> rgb, mask;
     std::size_t depth;
+    std::optional<geometry::Pose2> odometry;
   };
   std::vector<Frame> frames;
-  std::size_t unpaired = 0;
+  std::size_t unpaired = 0, unmasked = 0;
+  std::optional<Calibration> calibration;
+
+  // A topic that is not there is none; one of another type is refused.
+  bool has(const std::string& topic, const char* type) const {
+    const auto t = bag->type_of(topic);
+    if (t && *t != type) fail("topic " + topic + ": is " + *t + ", expected " + type);
+    return t.has_value();
+  }
+
+  // Runs `read` on the bag, naming `topic` in what it refuses.
+  template <class F>
+  auto reading(const std::string& topic, F&& read) const {
+    try {
+      return read();
+    } catch (const ros_io::Refused& e) {
+      fail("topic " + topic + ": " + e.what());
+    }
+  }
+
+  // camera_info's pinhole, and base_link -> its frame through /tf_static
+  // (each child's parent, up to base_link) as the body-like camera frame.
+  void read_calibration(const Topics& topics, const Stream& images) {
+    if (!has(topics.camera_info, "sensor_msgs/CameraInfo")) return;
+    const auto info = reading(topics.camera_info, [&] { return bag->first_camera_info(topics.camera_info); });
+    if (!info) return;
+    const Stream::Message& img = images.messages.front();
+    if (info->width != img.width || info->height != img.height) {
+      fail("topic " + topics.camera_info + ": " + std::to_string(info->width) + "x" + std::to_string(info->height) +
+           ", but topic " + images.topic + " is " + std::to_string(img.width) + "x" + std::to_string(img.height));
+    }
+    Calibration c{info->width, info->height, info->fx, info->fy, info->cx + 0.5, info->cy + 0.5, std::nullopt};
+    if (has(topics.tf_static, "tf2_msgs/TFMessage")) {
+      std::map<std::string, ros_io::Transform> parent_of;
+      for (auto& t : reading(topics.tf_static, [&] { return bag->transforms(topics.tf_static); })) {
+        parent_of.emplace(t.child, t);
+      }
+      Eigen::Isometry3d x_from_optical = Eigen::Isometry3d::Identity();
+      std::string at = info->frame_id;
+      for (std::size_t hops = 0; at != frame::kBase && hops < parent_of.size(); ++hops) {
+        const auto it = parent_of.find(at);
+        if (it == parent_of.end()) break;
+        x_from_optical = ros_io::isometry(it->second) * x_from_optical;
+        at = it->second.parent;
+      }
+      if (at == frame::kBase) c.base_from_camera = x_from_optical * ros_io::camera_from_optical().inverse();
+    }
+    calibration = c;
+  }
 
   [[noreturn]] void fail(const std::string& what) const {
     std::string m = file.string();
@@ -176,13 +249,14 @@ BagFrames::BagFrames(const fs::path& path, const Topics& topics, const FrameNeed
   const double tol = half_period(ref);
   for (std::size_t i = 0; i < ref.messages.size(); ++i) {
     const double t = ref.messages[i].stamp_s;
-    Impl::Frame f{t, b.rgb ? std::optional(i) : std::nullopt, std::nullopt, 0};
+    Impl::Frame f{t, b.rgb ? std::optional(i) : std::nullopt, std::nullopt, 0, std::nullopt};
     const auto d = b.rgb ? nearest(*b.depth, t, tol) : std::optional(i);
-    if (b.mask) f.mask = nearest(*b.mask, t, tol);
-    if (!d || (needs.mask && !f.mask)) {
+    if (!d) {
       ++b.unpaired;
       continue;
     }
+    if (b.mask) f.mask = nearest(*b.mask, t, tol);
+    if (b.mask && !f.mask) ++b.unmasked;
     f.depth = *d;
     if (f.rgb) {
       const auto& c = b.rgb->messages[*f.rgb];
@@ -195,14 +269,21 @@ BagFrames::BagFrames(const fs::path& path, const Topics& topics, const FrameNeed
     }
     b.frames.push_back(f);
   }
-  if (b.frames.empty()) {
-    std::string partners = topics.depth;
-    if (needs.mask) partners.append(" and ").append(topics.mask);
+  const auto none_paired = [&](const std::string& partner) {
     char why[400];
     std::snprintf(why, sizeof why, "no frames: none of the %zu messages on %s has a partner within %.4f s on %s",
-                  ref.messages.size(), ref.topic.c_str(), tol, partners.c_str());
+                  ref.messages.size(), ref.topic.c_str(), tol, partner.c_str());
     b.fail(why);
+  };
+  if (b.frames.empty()) none_paired(topics.depth);
+  if (needs.mask && b.unmasked == b.frames.size()) none_paired(topics.mask);
+
+  if (b.has(topics.odom, "nav_msgs/Odometry")) {
+    auto odom = b.reading(topics.odom, [&] { return b.bag->odometry(topics.odom); });
+    std::stable_sort(odom.begin(), odom.end(), [](const auto& x, const auto& y) { return x.stamp_s < y.stamp_s; });
+    for (Impl::Frame& f : b.frames) f.odometry = pose_at(odom, f.stamp_s);
   }
+  b.read_calibration(topics, *b.depth);
 }
 
 BagFrames::~BagFrames() = default;
@@ -211,6 +292,10 @@ std::size_t BagFrames::unpaired() const { return impl_->unpaired; }
 bool BagFrames::has_rgb() const { return impl_->rgb.has_value(); }
 bool BagFrames::has_mask() const { return impl_->mask.has_value(); }
 double BagFrames::stamp_s(std::size_t i) const { return impl_->frames.at(i).stamp_s; }
+bool BagFrames::masked(std::size_t i) const { return impl_->frames.at(i).mask.has_value(); }
+std::size_t BagFrames::unmasked() const { return impl_->unmasked; }
+std::optional<geometry::Pose2> BagFrames::odometry(std::size_t i) const { return impl_->frames.at(i).odometry; }
+const std::optional<Calibration>& BagFrames::calibration() const { return impl_->calibration; }
 
 perception::Frame BagFrames::load(std::size_t i) const {
   const Impl& b = *impl_;
@@ -231,21 +316,43 @@ perception::Frame BagFrames::load(std::size_t i) const {
   return out;
 }
 
-std::size_t export_frames(const BagFrames& frames, const fs::path& out_dir) {
+namespace {
+
+// Depth as a mm PNG holds it (what replay reads back), each pixel on its own
+// side of the controller's cut.
+cv::Mat depth_keeping_cut(const cv::Mat& depth_m, double threshold_m) {
+  cv::Mat mm = io::depth_mm_from_m(depth_m);
+  const float cut = static_cast<float>(threshold_m);  // as control/histogram.cc compares
+  const auto kept = [cut](float m) { return m > 0.0f && m <= cut; };
+  const cv::Mat back = io::depth_m_from_mm(mm);
+  for (int i = 0; i < mm.rows; ++i) {
+    const float* d = depth_m.ptr<float>(i);
+    const float* r = back.ptr<float>(i);
+    auto* o = mm.ptr<std::uint16_t>(i);
+    for (int j = 0; j < mm.cols; ++j) {
+      if (o[j] == 0 || kept(r[j]) == kept(d[j])) continue;
+      if (kept(d[j])) --o[j]; else ++o[j];
+    }
+  }
+  return io::depth_m_from_mm(mm);
+}
+
+}  // namespace
+
+void export_frames(const BagFrames& frames, const fs::path& out_dir, double depth_threshold_m) {
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const perception::Frame f = frames.load(i);
     char stem[32];
     std::snprintf(stem, sizeof stem, "%06zu", i);
     const std::string s = stem;
     if (!f.rgb.empty()) io::write_rgb(out_dir / (s + "_rgb.png"), f.rgb);
-    io::write_depth_mm_png(out_dir / (s + "_depth.png"), f.depth_m);
+    io::write_depth_mm_png(out_dir / (s + "_depth.png"), depth_keeping_cut(f.depth_m, depth_threshold_m));
     if (!f.mask.empty()) {
       cv::Mat mask = f.mask * 255;
       if (mask.size() != f.depth_m.size()) cv::resize(mask, mask, f.depth_m.size(), 0, 0, cv::INTER_NEAREST);
       io::write_gray(out_dir / (s + "_mask.png"), mask);
     }
   }
-  return frames.size();
 }
 
 }  // namespace lavender::bag

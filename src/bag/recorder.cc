@@ -1,9 +1,9 @@
 #include "lavender/bag/recorder.h"
 
+#include <cmath>
 #include <system_error>
 
 #include "lavender/bag/topics.h"
-#include "lavender/io/images.h"
 #include "lavender/render/camera.h"
 #include "ros_io.h"
 
@@ -20,36 +20,15 @@ ros_io::CameraInfo camera_info(const render::CameraParams& camera) {
   return {k.width, k.height, k.fx, k.fy, k.cx - 0.5, k.cy - 0.5, frame::kOptical};
 }
 
-// camera_link (x forward, y left, z up) from the optical frame (z forward,
-// x right, y down): the columns are the optical axes.
-Eigen::Isometry3d camera_from_optical() {
-  Eigen::Matrix3d r;
-  r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = r;
-  return t;
-}
-
-// Depth in mm as the bag holds it, with one exception: a pixel whose
-// rounding would move it across the controller's depth cut (within half a
-// mm of controller.depth_threshold_m) is rounded to its own side instead,
-// one mm off at most, so that a replay of the bag decides as the loop did.
-cv::Mat depth_mm_keeping_cut(const cv::Mat& depth_m, double threshold_m) {
-  cv::Mat mm = io::depth_mm_from_m(depth_m);
-  const float cut = static_cast<float>(threshold_m);  // as control/histogram.cc compares
-  const auto kept = [cut](float m) { return m > 0.0f && m <= cut; };
-  for (int i = 0; i < mm.rows; ++i) {
-    const float* d = depth_m.ptr<float>(i);
-    auto* o = mm.ptr<std::uint16_t>(i);
-    for (int j = 0; j < mm.cols; ++j) {
-      const bool want = kept(d[j]);
-      // The value replay reads back (io::depth_m_from_mm).
-      const auto back = [&] { return static_cast<float>(o[j] / 1000.0); };
-      if (kept(back()) == want || o[j] == 0) continue;
-      if (want) --o[j]; else ++o[j];
-    }
-  }
-  return mm;
+// The mount as the loop's render::base_from_camera builds it, its pitch
+// stored so that replay rebuilds the same matrix (ros_io::exact_rotation);
+// the nearest quaternion should that ever not give it back.
+ros_io::Transform mount_transform(const render::MountParams& mount) {
+  const Eigen::Isometry3d loop = render::base_from_camera(mount);
+  const ros_io::Transform exact{frame::kBase, frame::kCamera, loop.translation(),
+                                ros_io::exact_rotation(mount.pitch_deg * (M_PI / 180.0), 1)};
+  if (ros_io::isometry(exact).matrix() == loop.matrix()) return exact;
+  return ros_io::Transform::of(frame::kBase, frame::kCamera, loop);
 }
 
 class BagRecorder final : public sim::RunRecorder {
@@ -72,8 +51,8 @@ class BagRecorder final : public sim::RunRecorder {
     every_ = run.params.loop.trajectory_every_ticks;
     bag_ = std::make_unique<ros_io::Writer>(part_.string());
     bag_->tf(topics_.tf_static, 0,
-             {{frame::kBase, frame::kCamera, render::base_from_camera(run.params.camera.mount)},
-              {frame::kCamera, frame::kOptical, camera_from_optical()}});
+             {mount_transform(run.params.camera.mount),
+              ros_io::Transform::of(frame::kCamera, frame::kOptical, ros_io::camera_from_optical())});
   }
 
   void after(sim::Stage stage, const sim::World&, const sim::RunState& run) override {
@@ -82,10 +61,15 @@ class BagRecorder final : public sim::RunRecorder {
       case sim::Stage::kSense:
         if (!run.camera_tick) return;
         bag_->image(topics_.rgb, t, run.frame.rgb, "rgb8", frame::kOptical);
-        bag_->image(topics_.depth, t, depth_mm_keeping_cut(run.frame.depth_m, run.params.controller.depth_threshold_m),
-                    "16UC1", frame::kOptical);
+        // The renderer's floats as the controller reads them: the robust
+        // follower places the crop by its depth, so millimetres would change
+        // its decisions.
+        bag_->image(topics_.depth, t, run.frame.depth_m, "32FC1", frame::kOptical);
         bag_->camera_info(topics_.camera_info, t, camera_info(run.params.camera));
         bag_->image(topics_.labels, t, run.frame.label, "mono8", frame::kOptical);
+        // The odometry the controller reads at this frame, at its stamp,
+        // unless the row just written (sample of the last tick) holds it.
+        if (run.tick == 0 || (run.tick - 1) % every_ != 0) write_odometry(run, t);
         return;
       case sim::Stage::kPerceive:
         // A coverage run has no mask on the headland (nothing segments there).
@@ -112,14 +96,17 @@ class BagRecorder final : public sim::RunRecorder {
  private:
   void write_poses(const sim::RunState& run, double t) {
     const physics::RobotState& s = run.physics->robot_state();
-    bag_->odometry(topics_.ground_truth, t, {frame::kWorld, frame::kBase, s.world_from_base}, s.velocity_in_base,
-                   s.angular_velocity_in_base);
-    // Wheel odometry (sim/odometry.h): planar, from the start pose, drifting.
+    bag_->odometry(topics_.ground_truth, t, ros_io::Transform::of(frame::kWorld, frame::kBase, s.world_from_base),
+                   s.velocity_in_base, s.angular_velocity_in_base);
+    write_odometry(run, t);
+  }
+
+  // Wheel odometry (sim/odometry.h): planar, from the start pose, drifting;
+  // the yaw stored so that replay reads back the loop's double.
+  void write_odometry(const sim::RunState& run, double t) {
     const sim::Odometry& o = run.odometry.state();
-    Eigen::Isometry3d odom_from_base = Eigen::Isometry3d::Identity();
-    odom_from_base.translate(Eigen::Vector3d(o.pose.x, o.pose.y, 0.0));
-    odom_from_base.rotate(Eigen::AngleAxisd(o.pose.yaw, Eigen::Vector3d::UnitZ()));
-    const ros_io::Transform odom{frame::kOdom, frame::kBase, odom_from_base};
+    const ros_io::Transform odom{frame::kOdom, frame::kBase, Eigen::Vector3d(o.pose.x, o.pose.y, 0.0),
+                                 ros_io::exact_rotation(o.pose.yaw, 2)};
     bag_->odometry(topics_.odom, t, odom, {o.v_mps, 0, 0}, {0, 0, o.omega_radps});
     bag_->tf(topics_.tf, t, {odom});
   }

@@ -26,18 +26,29 @@ ros::Time stamp(double t_s) {
 
 ros::Time bag_time(double t_s) { return std::max(stamp(t_s), ros::TIME_MIN); }
 
-geometry_msgs::Transform transform_msg(const Eigen::Isometry3d& a_from_b) {
+geometry_msgs::Transform transform_msg(const Transform& t) {
   geometry_msgs::Transform m;
-  const Eigen::Vector3d p = a_from_b.translation();
-  const Eigen::Quaterniond q(a_from_b.rotation());
-  m.translation.x = p.x();
-  m.translation.y = p.y();
-  m.translation.z = p.z();
-  m.rotation.x = q.x();
-  m.rotation.y = q.y();
-  m.rotation.z = q.z();
-  m.rotation.w = q.w();
+  m.translation.x = t.translation.x();
+  m.translation.y = t.translation.y();
+  m.translation.z = t.translation.z();
+  m.rotation.x = t.rotation.x();
+  m.rotation.y = t.rotation.y();
+  m.rotation.z = t.rotation.z();
+  m.rotation.w = t.rotation.w();
   return m;
+}
+
+// P: a geometry_msgs Point or Vector3.
+template <class P>
+Transform transform_of(const std::string& parent, const std::string& child, const P& p,
+                       const geometry_msgs::Quaternion& q) {
+  return {parent, child, Eigen::Vector3d(p.x, p.y, p.z), Eigen::Quaterniond(q.w, q.x, q.y, q.z)};
+}
+
+// `x` moved by `steps` ulps.
+double ulps(double x, int steps) {
+  for (int k = 0; k < std::abs(steps); ++k) x = std::nextafter(x, steps > 0 ? INFINITY : -INFINITY);
+  return x;
 }
 
 geometry_msgs::Vector3 vector_msg(const Eigen::Vector3d& v) {
@@ -49,6 +60,57 @@ geometry_msgs::Vector3 vector_msg(const Eigen::Vector3d& v) {
 }
 
 }  // namespace
+
+Transform Transform::of(const std::string& parent, const std::string& child, const Eigen::Isometry3d& parent_from_child) {
+  return {parent, child, parent_from_child.translation(), Eigen::Quaterniond(parent_from_child.rotation())};
+}
+
+Eigen::Quaterniond exact_rotation(double angle, int axis) {
+  // (s, w) = (sin, cos) of half the angle, moved by a few ulps until
+  // 2 atan2(s, w) is the angle (always within 4 ulps but for subnormal
+  // angles, which keep the nearest), the nearest to unit length first.
+  const double s0 = std::sin(angle / 2), w0 = std::cos(angle / 2);
+  double s = s0, w = w0, best = INFINITY;
+  for (int i = -4; i <= 4; ++i) {
+    for (int j = -4; j <= 4; ++j) {
+      const double si = ulps(s0, i), wj = ulps(w0, j);
+      const double off = std::abs(si * si + wj * wj - 1);
+      if (wj >= 0 && 2 * std::atan2(si, wj) == angle && off < best) s = si, w = wj, best = off;
+    }
+  }
+  Eigen::Quaterniond q(w, 0, 0, 0);
+  q.vec()[axis] = s;
+  return q;
+}
+
+std::optional<double> axis_angle(const Eigen::Quaterniond& q, int axis) {
+  for (int a = 0; a < 3; ++a) {
+    if (a != axis && q.vec()[a] != 0) return std::nullopt;
+  }
+  if (q.w() < 0) return std::nullopt;
+  return 2 * std::atan2(q.vec()[axis], q.w());
+}
+
+Eigen::Isometry3d isometry(const Transform& t) {
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.translate(t.translation);
+  for (int a = 0; a < 3; ++a) {
+    if (const auto angle = axis_angle(t.rotation, a)) {
+      x.rotate(Eigen::AngleAxisd(*angle, Eigen::Vector3d::Unit(a)));
+      return x;
+    }
+  }
+  x.rotate(t.rotation.normalized());
+  return x;
+}
+
+Eigen::Isometry3d camera_from_optical() {
+  Eigen::Matrix3d r;
+  r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = r;
+  return t;
+}
 
 struct Writer::Impl {
   rosbag::Bag bag;
@@ -104,7 +166,7 @@ void Writer::odometry(const std::string& topic, double t_s, const Transform& fra
   m.header.stamp = stamp(t_s);
   m.header.frame_id = frame_from_base.parent;
   m.child_frame_id = frame_from_base.child;
-  const geometry_msgs::Transform tf = transform_msg(frame_from_base.parent_from_child);
+  const geometry_msgs::Transform tf = transform_msg(frame_from_base);
   m.pose.pose.position.x = tf.translation.x;
   m.pose.pose.position.y = tf.translation.y;
   m.pose.pose.position.z = tf.translation.z;
@@ -121,7 +183,7 @@ void Writer::tf(const std::string& topic, double t_s, const std::vector<Transfor
     s.header.stamp = stamp(t_s);
     s.header.frame_id = t.parent;
     s.child_frame_id = t.child;
-    s.transform = transform_msg(t.parent_from_child);
+    s.transform = transform_msg(t);
     m.transforms.push_back(s);
   }
   impl_->bag.write(topic, bag_time(t_s), m);
@@ -163,6 +225,63 @@ std::optional<std::string> Reader::type_of(const std::string& topic) const {
   rosbag::View view(impl_->bag, rosbag::TopicQuery(topic));
   for (const rosbag::ConnectionInfo* c : view.getConnections()) return c->datatype;
   return std::nullopt;
+}
+
+namespace {
+
+// Each message of `topic` as M, in bag order.
+template <class M, class F>
+void each(rosbag::Bag& bag, const std::string& topic, const char* type, F&& f) {
+  try {
+    rosbag::View view(bag, rosbag::TopicQuery(topic));
+    for (const rosbag::MessageInstance& m : view) {
+      typename M::ConstPtr msg;
+      try {
+        msg = m.instantiate<M>();
+      } catch (const std::exception& e) {
+        throw Refused(std::string("a message that does not decode (") + e.what() + ")");
+      }
+      if (!msg) throw Refused(std::string("a message that is not a ") + type);
+      if (!f(*msg)) return;
+    }
+  } catch (const Refused&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Refused(std::string("a damaged bag (") + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+std::vector<StampedPose> Reader::odometry(const std::string& topic) const {
+  std::vector<StampedPose> out;
+  each<nav_msgs::Odometry>(impl_->bag, topic, "nav_msgs/Odometry", [&](const nav_msgs::Odometry& m) {
+    const auto& p = m.pose.pose;
+    out.push_back({m.header.stamp.toSec(), transform_of(m.header.frame_id, m.child_frame_id, p.position, p.orientation)});
+    return true;
+  });
+  return out;
+}
+
+std::vector<Transform> Reader::transforms(const std::string& topic) const {
+  std::vector<Transform> out;
+  each<tf2_msgs::TFMessage>(impl_->bag, topic, "tf2_msgs/TFMessage", [&](const tf2_msgs::TFMessage& m) {
+    for (const auto& t : m.transforms) {
+      out.push_back(transform_of(t.header.frame_id, t.child_frame_id, t.transform.translation, t.transform.rotation));
+    }
+    return true;
+  });
+  return out;
+}
+
+std::optional<CameraInfo> Reader::first_camera_info(const std::string& topic) const {
+  std::optional<CameraInfo> out;
+  each<sensor_msgs::CameraInfo>(impl_->bag, topic, "sensor_msgs/CameraInfo", [&](const sensor_msgs::CameraInfo& m) {
+    out = CameraInfo{static_cast<int>(m.width), static_cast<int>(m.height), m.K[0], m.K[4], m.K[2], m.K[5],
+                     m.header.frame_id};
+    return false;
+  });
+  return out;
 }
 
 namespace {

@@ -26,8 +26,29 @@ struct Unindexed : Refused {
 
 struct Transform {
   std::string parent, child;
-  Eigen::Isometry3d parent_from_child;
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  // As the nearest quaternion to the isometry's rotation.
+  static Transform of(const std::string& parent, const std::string& child, const Eigen::Isometry3d& parent_from_child);
 };
+
+// A rotation by `angle` (rad) about axis 0, 1 or 2 (x, y, z) as a unit
+// quaternion (within an ulp) from which axis_angle() reads the angle back
+// bit for bit. The nearest quaternion reads back an ulp off about one time
+// in ten, and the robust follower's decisions follow every bit of the
+// odometry's yaw and the camera's pitch: with this a bag's replay decides
+// exactly as the loop did.
+Eigen::Quaterniond exact_rotation(double angle, int axis);
+// The angle of a rotation about `axis` alone (the other two vector parts
+// exactly 0, w >= 0), as exact_rotation() stored it; nullopt otherwise.
+std::optional<double> axis_angle(const Eigen::Quaterniond& q, int axis);
+// parent_from_child, each rotation about one axis rebuilt from its angle as
+// the loop built it (Eigen::AngleAxisd), so that the matrix is the loop's.
+Eigen::Isometry3d isometry(const Transform& t);
+
+// camera_link (x forward, y left, z up) from the optical frame (z forward,
+// x right, y down): the columns are the optical axes.
+Eigen::Isometry3d camera_from_optical();
 
 struct CameraInfo {
   int width = 0, height = 0;
@@ -64,12 +85,23 @@ struct ImageHeader {
   std::size_t step = 0, data_size = 0;
 };
 
+struct StampedPose {
+  double stamp_s = 0;
+  Transform frame_from_child;  // the header's frame and the child frame
+};
+
 class Reader {
  public:
   explicit Reader(const std::string& path);  // throws Unindexed, Refused
   ~Reader();
   std::vector<std::string> topics() const;
   std::optional<std::string> type_of(const std::string& topic) const;
+  // A topic's nav_msgs/Odometry poses, tf2_msgs/TFMessage transforms or
+  // first sensor_msgs/CameraInfo, in bag order (throw Refused for a
+  // message that does not decode).
+  std::vector<StampedPose> odometry(const std::string& topic) const;
+  std::vector<Transform> transforms(const std::string& topic) const;
+  std::optional<CameraInfo> first_camera_info(const std::string& topic) const;
   // The headers of a topic's images in bag order; remembers where each is.
   std::vector<ImageHeader> images(const std::string& topic);
   // Image i of `topic` (as images() listed them), its rows as they are.

@@ -1,6 +1,8 @@
 #include "lavender/replay/recording.h"
 
+#include <fstream>
 #include <map>
+#include <set>
 #include <regex>
 
 #include <opencv2/imgproc.hpp>
@@ -11,6 +13,33 @@
 
 namespace lavender::replay {
 namespace fs = std::filesystem;
+
+namespace {
+
+// no_mask.txt's frames; none without the file.
+std::set<long long> read_no_mask_list(const fs::path& dir, const std::map<long long, FrameFiles>& frames) {
+  const fs::path file = dir / kNoMaskList;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return {};
+  io::check_input_file(file, "list of frames without a mask");
+  std::ifstream in(file);
+  std::set<long long> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const auto at = [&](const std::string& why) {
+      return InputError(file.string() + ":" + std::to_string(n) + ": '" + line + "' " + why);
+    };
+    if (line.empty() || line.find_first_not_of("0123456789") != std::string::npos || line.size() > 18) {
+      throw at("is not a frame number (one NNNNNN a line)");
+    }
+    const long long index = std::stoll(line);
+    if (!frames.count(index)) throw at("is not a frame of the folder");
+    out.insert(index);
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<FrameFiles> scan_recording(const fs::path& dir, const RecordingNeeds& needs) {
   io::check_input_folder(dir, "recording folder");
@@ -30,6 +59,7 @@ std::vector<FrameFiles> scan_recording(const fs::path& dir, const RecordingNeeds
     throw InputError(dir.string() + ": no frames (expected files named NNNNNN_rgb.png, NNNNNN_depth.png" +
                      std::string(needs.mask ? ", NNNNNN_mask.png" : "") + ")");
   }
+  const std::set<long long> unmasked = read_no_mask_list(dir, frames);
   std::vector<FrameFiles> out;
   for (auto& [index, f] : frames) {
     char stem[32];
@@ -40,7 +70,15 @@ std::vector<FrameFiles> scan_recording(const fs::path& dir, const RecordingNeeds
     };
     if (!f.depth) throw missing("depth");
     if (needs.rgb && !f.rgb) throw missing("rgb");
-    if (needs.mask && !f.mask) throw missing("mask");
+    if (unmasked.count(index) && f.mask) {
+      throw InputError((dir / kNoMaskList).string() + ": lists frame " + stem + ", which has " +
+                       f.mask->filename().string());
+    }
+    if (needs.mask && !f.mask && !unmasked.count(index)) {
+      throw InputError((dir / (std::string(stem) + "_mask.png")).string() + ": missing (frame " + stem +
+                       " has other files but not this one, and " + kNoMaskList + " does not list it as a frame " +
+                       "recorded without a mask)");
+    }
     out.push_back(std::move(f));
   }
   return out;
@@ -79,11 +117,22 @@ perception::Frame load_frame(const FrameFiles& files, const RecordingNeeds& need
     rgb = io::read_rgb(*files.rgb);
     same_size(rgb, *files.rgb);
   }
-  if (needs.mask) {
+  if (needs.mask && files.mask) {
     mask = io::read_mask(*files.mask);
     same_size(mask, *files.mask);
   }
   return fit_frame(rgb, depth, mask, width, height);
+}
+
+void write_no_mask_list(const fs::path& dir, const std::vector<long long>& indices) {
+  if (indices.empty()) return;
+  std::ofstream out(dir / kNoMaskList);
+  for (const long long i : indices) {
+    char stem[32];
+    std::snprintf(stem, sizeof stem, "%06lld", i);
+    out << stem << "\n";
+  }
+  if (!out.flush()) throw InputError((dir / kNoMaskList).string() + ": cannot be written");
 }
 
 }  // namespace lavender::replay

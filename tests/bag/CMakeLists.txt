@@ -8,16 +8,21 @@ set(bag_env "EGL_LOG_LEVEL=fatal")
 add_test(NAME bag_record_smoke
          COMMAND ${bag_check} record $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/smoke)
-# A short recording for the tests below (a fixture), itself checked the same way.
-add_test(NAME bag_record_short
+# A short recording with the robust follower for the tests below (a
+# fixture), itself checked the same way: its replay reads the bag's
+# odometry and calibration and gives /cmd_vel's doubles on every frame.
+add_test(NAME bag_record_robust_replays_cmd_vel_exactly
          COMMAND ${bag_check} record $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/short --set monitors.time_limit_s=1.5)
-# A coverage run (one turn): masks only on the frames in the rows.
+                 ${CMAKE_CURRENT_BINARY_DIR}/short --set monitors.time_limit_s=1.5 --set controller.mode=robust)
+# A coverage run (one turn): masks only on the frames in the rows; replay
+# skips the others, saying why, and gives /cmd_vel on the rest.
 add_test(NAME bag_record_coverage
          COMMAND ${bag_check} record $<TARGET_FILE:lavender> ${PROJECT_SOURCE_DIR}/scenarios/coverage_smoke.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/coverage --set coverage.count=2)
-set_tests_properties(bag_record_smoke bag_record_short bag_record_coverage PROPERTIES TIMEOUT 600 ENVIRONMENT ${bag_env})
-set_tests_properties(bag_record_short PROPERTIES FIXTURES_SETUP bag_short)
+set_tests_properties(bag_record_smoke bag_record_robust_replays_cmd_vel_exactly bag_record_coverage
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT ${bag_env})
+set_tests_properties(bag_record_robust_replays_cmd_vel_exactly PROPERTIES FIXTURES_SETUP bag_short)
+set_tests_properties(bag_record_coverage PROPERTIES FIXTURES_SETUP bag_coverage)
 
 # Bad bags exit 2, naming the file and the topic or the reason.
 foreach(kind missing-topic wrong-encoding truncated damaged not-a-bag no-pairs)
@@ -38,6 +43,12 @@ add_test(NAME bag_export
          COMMAND ${bag_check} export $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/short
                  ${CMAKE_CURRENT_BINARY_DIR}/export)
 set_tests_properties(bag_export PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bag_short)
+# The coverage bag's export (no_mask.txt for the headland frames) replays
+# the bag's frames, skipping the same ones with the same reason.
+add_test(NAME bag_export_coverage_replays_the_same_frames
+         COMMAND ${bag_check} export $<TARGET_FILE:lavender> ${CMAKE_CURRENT_BINARY_DIR}/coverage
+                 ${CMAKE_CURRENT_BINARY_DIR}/export_coverage)
+set_tests_properties(bag_export_coverage_replays_the_same_frames PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bag_coverage)
 
 # A run killed while its bag is being written leaves no run.bag.
 add_test(NAME bag_killed_run

@@ -7,15 +7,18 @@ modules those are).
       runs the scenario with --bag into OUT and checks each run's run.bag:
       topics and types, one image, camera_info, mask and /cmd_vel per frame,
       increasing stamps, camera_info equal to the camera model, the tf chain;
-      then replays it with the recorded masks and compares, frame by frame,
-      the commands with /cmd_vel. A coverage run's bag has masks only on
-      the frames in the rows: on the headland nothing segments.
+      then replays it with the recorded masks in the run's controller.mode
+      and compares, frame by frame, the commands with /cmd_vel: the same
+      doubles. A coverage run's bag has masks only on the frames in the
+      rows (on the headland nothing segments): replay skips the others,
+      saying why.
   bag_check.py bad KIND LAVENDER BAG WORK
       derives a bad bag of KIND (missing-topic, wrong-encoding, truncated,
       not-a-bag, no-pairs) from BAG and checks that replay exits 2 naming
       the file and the topic or the reason.
   bag_check.py export LAVENDER BAG WORK
-      export-bag, then the folder replay equals the bag replay.
+      export-bag, then the folder replay equals the bag replay: the same
+      frames, the same decisions, the same note on frames without a mask.
   bag_check.py variants LAVENDER BAG WORK
       a real camera's bag: depth and mask stamped 10 ms after colour (within
       half a frame period) and colour as bgr8; replay gives what the
@@ -54,7 +57,7 @@ TYPES = {
     "/tf": "tf2_msgs/TFMessage",
     "/tf_static": "tf2_msgs/TFMessage",
 }
-ENCODINGS = {RGB: "rgb8", DEPTH: "16UC1", LABELS: "mono8", MASK: "mono8"}
+ENCODINGS = {RGB: "rgb8", DEPTH: "32FC1", LABELS: "mono8", MASK: "mono8"}
 failures = []
 
 
@@ -168,11 +171,14 @@ def check_bag(bag_file, result, events):
     check(max(abs(a - b) for a, b in zip((q.x, q.y, q.z, q.w), (-0.5, 0.5, -0.5, 0.5))) < 1e-12 or
           max(abs(a + b) for a, b in zip((q.x, q.y, q.z, q.w), (-0.5, 0.5, -0.5, 0.5))) < 1e-12, "optical rotation %s" % q)
 
-    # Odometry every trajectory row, ground truth in the world frame.
+    # Odometry every trajectory row and at every frame (what the controller
+    # read there), ground truth every row in the world frame.
     odom = [m for _, m, _ in bag.read_messages(topics=["/odom"])]
     truth = [m for _, m, _ in bag.read_messages(topics=["/ground_truth/odom"])]
-    check(len(odom) == len(truth) and odom[0].header.frame_id == "odom" and truth[0].header.frame_id == "world",
-          "odometry frames")
+    check(odom[0].header.frame_id == "odom" and truth[0].header.frame_id == "world", "odometry frames")
+    odom_stamps = [m.header.stamp.to_nsec() for m in odom]
+    rows = [m.header.stamp.to_nsec() for m in truth]
+    check(odom_stamps == sorted(set(rows) | set(stamps[RGB])), "/odom: not at the rows' and the frames' stamps")
     check(abs(odom[0].pose.pose.position.x) < 0.05, "odom starts at the start pose: %s" % odom[0].pose.pose.position)
     # Wheel odometry drifts: at the end of a row it is near the true pose
     # seen from the start pose, but not on it. A headland turn's slip (a
@@ -188,7 +194,7 @@ def check_bag(bag_file, result, events):
     check(1e-6 < drift < (math.inf if coverage else 0.5), "odometry drift at the end %.6f m (odom %s, truth from the start %s)" %
           (drift, (o.x, o.y), true_in_odom))
     print("odometry drift at the end: %.4f m over %.2f m" % (drift, math.hypot(*true_in_odom)))
-    dt = (odom[1].header.stamp - odom[0].header.stamp).to_sec()
+    dt = (truth[1].header.stamp - truth[0].header.stamp).to_sec()
     check(abs(dt - every / result["config_used"]["physics"]["rate_hz"]) < 1e-6, "odometry period %s" % dt)
 
     commands = [(m.linear.x, m.angular.z) for _, m, _ in bag.read_messages(topics=[CMD])]
@@ -210,15 +216,27 @@ def cmd_record(lavender, scenario, out, sets):
         with open(os.path.join(os.path.dirname(bag_file), "events.jsonl")) as f:
             events = [json.loads(line) for line in f]
         commands = check_bag(bag_file, result, events)
-        if "coverage" in result:
-            # The headland's commands are the DWA's, which a replay of the
-            # recorded frames does not run.
-            print("%s: %d frames (coverage: no replay)" % (bag_file, len(commands)))
-            continue
-        replayed = replay_json(lavender, bag_file, ["--segmenter", "mask", "--mask-topic", MASK])
-        check(len(replayed) == len(commands), "replay: %d frames, bag: %d commands" % (len(replayed), len(commands)))
-        differ = [i for i, (j, c) in enumerate(zip(replayed, commands)) if (j["v"], j["omega"]) != c]
-        check(not differ, "replay differs from /cmd_vel at %d frame(s), first %s" % (len(differ), differ[:5]))
+        # The replay, in the run's controller.mode, decides as the loop did:
+        # the same doubles as /cmd_vel on every frame with a mask. A coverage
+        # run's other frames (leave, headland: the DWA drove) are skipped.
+        mode = result["config_used"]["controller"]["mode"]
+        r = run([lavender, "replay", bag_file, "--segmenter", "mask", "--mask-topic", MASK,
+                 "--set", "controller.mode=" + mode])
+        check(r.returncode == 0, "replay exited %d: %s" % (r.returncode, r.stderr))
+        replayed = {j["frame"]: j for j in map(json.loads, r.stdout.splitlines())}
+        with rosbag.Bag(bag_file) as b:
+            masked = {m.header.stamp.to_nsec() for _, m, _ in b.read_messages(topics=[MASK])}
+            frames = [m.header.stamp.to_nsec() for _, m, _ in b.read_messages(topics=[RGB])]
+        expected = [i for i, s in enumerate(frames) if s in masked]
+        check(sorted(replayed) == expected, "replay: %d frames, %d with a mask" % (len(replayed), len(expected)))
+        unmasked = len(frames) - len(expected)
+        reason = "%d frame(s) without a mask skipped (recorded where nothing segmented" % unmasked
+        check((reason in r.stderr) == (unmasked > 0), "replay's reason for %d skipped frames: %s" % (unmasked, r.stderr))
+        differ = [i for i in expected if i in replayed and (replayed[i]["v"], replayed[i]["omega"]) != commands[i]]
+        check(not differ, "%s replay differs from /cmd_vel at %d of %d frame(s), first %s" %
+              (mode, len(differ), len(expected), differ[:5]))
+        print("%s: %s replay equals /cmd_vel on %d of %d frames (%d without a mask)" %
+              (bag_file, mode, len(expected) - len(differ), len(expected), unmasked))
         size = os.path.getsize(bag_file)
         print("%s: %d frames, %.1f MB, %.1f kB per frame" % (bag_file, len(commands), size / 1e6,
                                                             size / 1e3 / max(1, len(commands))))
@@ -299,11 +317,26 @@ def cmd_export(lavender, bag, work):
     check(r.returncode == 0, "export-bag exit %d: %s" % (r.returncode, r.stderr))
     with rosbag.Bag(bag) as b:
         frames = b.get_message_count(RGB)
-    for kind in ("rgb", "depth", "mask"):
+        masks = b.get_message_count(MASK)
+    for kind, n_expected in (("rgb", frames), ("depth", frames), ("mask", masks)):
         n = len(glob.glob(os.path.join(out, "*_%s.png" % kind)))
-        check(n == frames, "%d %s files, %d frames" % (n, kind, frames))
+        check(n == n_expected, "%d %s files, expected %d (%d frames)" % (n, kind, n_expected, frames))
+    no_mask = os.path.join(out, "no_mask.txt")
+    listed = open(no_mask).read().split() if os.path.exists(no_mask) else []
+    check(len(listed) == frames - masks, "no_mask.txt lists %d frames, %d have no mask" % (len(listed), frames - masks))
+    # The folder replays the bag's frames, skipping the same ones for the
+    # same reason, and decides alike (depth in mm kept on its side of the cut).
     extra = ["--segmenter", "mask"]
-    check(replay_json(lavender, out, extra) == replay_json(lavender, bag, extra), "folder replay != bag replay")
+    results = []
+    for source in (out, bag):
+        r = run([lavender, "replay", source] + extra)
+        check(r.returncode == 0, "replay %s exited %d: %s" % (source, r.returncode, r.stderr))
+        results.append((r.stdout, r.stderr.replace(source, "SOURCE")))
+    check(results[0][0] == results[1][0], "folder replay != bag replay")
+    check(results[0][1] == results[1][1], "folder and bag replays say different things: %r, %r" %
+          (results[0][1], results[1][1]))
+    print("export: %d frames, %d without a mask; replays: %d frames each" %
+          (frames, frames - masks, results[0][0].count("\n")))
     done()
 
 

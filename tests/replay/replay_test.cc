@@ -2,6 +2,7 @@
 // keys varied, checked frame by frame against a second, deliberately plain
 // implementation of the steps in docs/controller.md, written from the
 // description, not from src/control.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -329,6 +330,45 @@ TEST_F(ReplayBadInput, MissingPartnerFiles) {
   cv::imwrite((dir / "000000_mask.png").string(), cv::Mat::zeros(24, 32, CV_8UC1));
   cv::imwrite((dir / "000001_mask.png").string(), cv::Mat::zeros(24, 32, CV_8UC1));
   expect_bad("replay " + dir.path().string() + " --segmenter mask", "000001_depth.png: missing");
+}
+
+// no_mask.txt (what export-bag writes for a coverage bag's headland frames):
+// with the recorded masks, its frames are skipped and counted, the others
+// need their mask; the colour segmenter replays them all.
+TEST(Replay, FramesListedWithoutAMaskAreSkippedWithTheirReason) {
+  ScratchDir dir{"replay_no_mask"};
+  for (int i = 0; i < 4; ++i) {
+    char stem[16];
+    std::snprintf(stem, sizeof stem, "%06d", i);
+    cv::imwrite((dir / (std::string(stem) + "_depth.png")).string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(1000)));
+    cv::imwrite((dir / (std::string(stem) + "_rgb.png")).string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(40, 160, 60)));
+    if (i == 0 || i == 3) cv::imwrite((dir / (std::string(stem) + "_mask.png")).string(), cv::Mat::zeros(24, 32, CV_8UC1));
+  }
+  std::ofstream(dir / "no_mask.txt") << "000001\n000002\n";
+  auto r = run_lavender("replay " + dir.path().string() + " --segmenter mask");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("2 frame(s) without a mask skipped (recorded where nothing segmented"));
+  EXPECT_THAT(r.out, HasSubstr("\"frame\":0,"));
+  EXPECT_THAT(r.out, HasSubstr("\"frame\":3,"));
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2);
+  r = run_lavender("replay " + dir.path().string() + " --segmenter colour");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4);
+}
+
+TEST_F(ReplayBadInput, MaskMissingFromAFrameThatNoMaskListDoesNotList) {
+  write_depth("000000_depth.png");
+  write_depth("000001_depth.png");
+  cv::imwrite((dir / "000000_mask.png").string(), cv::Mat::zeros(24, 32, CV_8UC1));
+  const std::string d = dir.path().string();
+  expect_bad("replay " + d + " --segmenter mask", "000001_mask.png: missing (frame 000001 has other files but not "
+                                                  "this one, and no_mask.txt does not list it");
+  std::ofstream(dir / "no_mask.txt") << "000000\n";
+  expect_bad("replay " + d + " --segmenter mask", "no_mask.txt: lists frame 000000, which has 000000_mask.png");
+  std::ofstream(dir / "no_mask.txt") << "000001\n7\n";
+  expect_bad("replay " + d + " --segmenter mask", "no_mask.txt:2: '7' is not a frame of the folder");
+  std::ofstream(dir / "no_mask.txt") << "frame 1\n";
+  expect_bad("replay " + d + " --segmenter mask", "no_mask.txt:1: 'frame 1' is not a frame number");
 }
 
 TEST_F(ReplayBadInput, DepthThatIsNot16Bit) {

@@ -3,8 +3,15 @@
 // mask (mono8, nonzero = crop), each paired with a reference stream (the
 // colour, or the depth when colour is neither needed nor there) by header
 // stamp: the nearest message within half a frame period (half the median
-// interval of the reference stream's stamps). Reference frames with no
-// partner are skipped and counted.
+// interval of the reference stream's stamps). Reference frames without a
+// depth partner are skipped and counted; a frame without a mask partner is
+// kept and says so (masked()): a coverage run's headland frames, where
+// nothing segments.
+//
+// With each frame, when the bag has them: the wheel odometry at its stamp
+// (/odom: the message of that stamp, else interpolated between the two
+// around it) and the camera's calibration (the first camera_info, and the
+// camera's pose from /tf_static, base_link to the camera_info's frame).
 //
 // Everything is checked when the bag is opened, before any frame is
 // handed out; a frame's images are decoded when it is loaded, so a long
@@ -16,16 +23,30 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "lavender/bag/topics.h"
+#include "lavender/geometry/pose.h"
 #include "lavender/perception/segmenter.h"
 
 namespace lavender::bag {
 
 struct FrameNeeds {
   bool rgb = false;   // colour must be there (else used when there)
-  bool mask = false;  // the mask topic must be there (else used when there)
+  bool mask = false;  // the mask topic must be there, with a mask for some frame (else used when there)
+};
+
+// The recording camera: pinhole intrinsics at the images' size in the
+// renderer's convention (render/camera.h: pixel centres at u + 0.5; ROS's
+// camera_info has them at whole numbers), and the camera frame (x along the
+// optical axis, y left, z up) in base_link when /tf_static links them.
+struct Calibration {
+  int width = 0, height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  std::optional<Eigen::Isometry3d> base_from_camera;
 };
 
 class BagFrames {
@@ -36,9 +57,15 @@ class BagFrames {
   BagFrames& operator=(const BagFrames&) = delete;
 
   std::size_t size() const;
-  std::size_t unpaired() const;   // reference frames skipped for want of a partner
+  std::size_t unpaired() const;   // reference frames skipped for want of a depth partner
   bool has_rgb() const;
-  bool has_mask() const;
+  bool has_mask() const;           // the bag has the mask topic
+  bool masked(std::size_t i) const;  // frame i has a mask
+  std::size_t unmasked() const;    // frames without a mask
+  // The wheel odometry's pose (odom frame) at frame i's stamp; none without
+  // /odom or outside its span.
+  std::optional<geometry::Pose2> odometry(std::size_t i) const;
+  const std::optional<Calibration>& calibration() const;
   double stamp_s(std::size_t i) const;  // the reference message's header stamp
   // Frame i at the bag's own sizes: rgb (RGB order) and mask (0/1) empty
   // when the bag has none; depth in metres.
@@ -51,8 +78,12 @@ class BagFrames {
 
 // Writes every frame as a replay folder (replay/recording.h):
 // NNNNNN_rgb.png, NNNNNN_depth.png (16-bit mm) and NNNNNN_mask.png when the
-// bag has them, numbered from 0; a mask of another size than the depth is
-// resized to it (nearest). Returns the number of frames written.
-std::size_t export_frames(const BagFrames& frames, const std::filesystem::path& out_dir);
+// frame has one, numbered from 0 as the frames are; a mask of another size
+// than the depth is resized to it (nearest). Depth is rounded to the mm,
+// except that a pixel within half a mm of `depth_threshold_m`
+// (controller.depth_threshold_m) is rounded to its own side of that cut
+// (1 mm off at most), so that the paper's controller decides on the folder
+// as on the bag.
+void export_frames(const BagFrames& frames, const std::filesystem::path& out_dir, double depth_threshold_m);
 
 }  // namespace lavender::bag

@@ -3,13 +3,16 @@
 // t = 0 is stored at the bag's least time, 1 ns, which rosbag requires; its
 // header stamp is 0). Topics and frames: topics.h.
 //
-// Per camera frame: colour, depth, camera_info, labels (after sense), the
-// segmenter's mask (after perceive) and /cmd_vel (after decide, what the
-// controller commanded when it did; the wheels follow it loop.latency_s
-// later). Every loop.trajectory_every_ticks physics ticks (the rows of
-// trajectory.csv): /odom and /tf from the wheel odometry (sim/odometry.h),
-// /ground_truth/odom from the physics. /tf_static once at
-// the start. The file is run.bag.part until the run ends, then renamed: a
+// Per camera frame: colour, depth (the renderer's 32-bit floats), camera_info,
+// labels, /odom and /tf (the wheel odometry the controller reads at that
+// frame; after sense), the segmenter's mask (after perceive) and /cmd_vel
+// (after decide, what the controller commanded when it did; the wheels
+// follow it loop.latency_s later). Every loop.trajectory_every_ticks
+// physics ticks (the rows of trajectory.csv): /odom and /tf from the wheel
+// odometry (sim/odometry.h), /ground_truth/odom from the physics.
+// /tf_static once at the start. The odometry's yaw and the mount's pitch are
+// stored so that they read back bit for bit (ros_io::exact_rotation): a
+// replay of the bag gives the loop's decisions in either controller.mode. The file is run.bag.part until the run ends, then renamed: a
 // killed run leaves no run.bag.
 #pragma once
 

@@ -9,12 +9,12 @@ namespace lavender::bag {
 
 struct Topics {
   std::string rgb = "/camera/color/image_raw";                    // sensor_msgs/Image rgb8
-  std::string depth = "/camera/aligned_depth_to_color/image_raw"; // sensor_msgs/Image 16UC1, mm, 0 = no reading
+  std::string depth = "/camera/aligned_depth_to_color/image_raw"; // sensor_msgs/Image 32FC1, m (a camera's 16UC1 mm reads too), 0 = no reading
   std::string camera_info = "/camera/color/camera_info";          // sensor_msgs/CameraInfo
   std::string labels = "/camera/labels";                          // sensor_msgs/Image mono8, perception::Label per pixel
   std::string mask = "/segmentation/mask";                        // sensor_msgs/Image mono8, 255 = crop, perception size
   std::string cmd_vel = "/cmd_vel";                               // geometry_msgs/Twist, at the decide stage
-  std::string odom = "/odom";                                     // nav_msgs/Odometry, wheel odometry (drifts)
+  std::string odom = "/odom";                                     // nav_msgs/Odometry, wheel odometry (drifts), rows and frames
   std::string ground_truth = "/ground_truth/odom";                // nav_msgs/Odometry, the true pose
   std::string tf = "/tf";                                         // odom -> base_link
   std::string tf_static = "/tf_static";                           // base_link -> camera_link -> camera_color_optical_frame

@@ -114,6 +114,10 @@ struct RunState {
 // The camera's calibration at the controller's image size (the perception
 // size), for the robust follower.
 control::CameraGeometry controller_camera(const render::CameraParams& camera, int width, int height);
+// The same from intrinsics at the recorded size and the camera's pose in
+// the base frame (a bag's camera_info and tf: lavender replay).
+control::CameraGeometry controller_camera(const render::Intrinsics& k, const Eigen::Isometry3d& base_from_camera,
+                                          int width, int height);
 
 // Builds the run's physics on the world's static scene, puts the robot at its
 // start pose (plan.params.start, drawn from the run seed) and lets it settle
