@@ -126,13 +126,13 @@ perception::Frame load_frame(const FrameFiles& files, const RecordingNeeds& need
 
 void write_no_mask_list(const fs::path& dir, const std::vector<long long>& indices) {
   if (indices.empty()) return;
-  std::ofstream out(dir / kNoMaskList);
+  std::string text;
   for (const long long i : indices) {
-    char stem[32];
-    std::snprintf(stem, sizeof stem, "%06lld", i);
-    out << stem << "\n";
+    char line[32];
+    std::snprintf(line, sizeof line, "%06lld\n", i);
+    text += line;
   }
-  if (!out.flush()) throw InputError((dir / kNoMaskList).string() + ": cannot be written");
+  io::write_file_atomic(dir / kNoMaskList, text);
 }
 
 }  // namespace lavender::replay
