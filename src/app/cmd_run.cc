@@ -145,8 +145,11 @@ int cmd_run(const Argv& argv) {
     // First, so that a shard killed part way still tells the merge what it owed.
     // The scenario by its absolute path: the command that completes the
     // shard may run from another folder.
+    // The whole plan's inputs, the same in every shard whatever runs it owns.
     std::vector<nlohmann::json> inputs;
-    for (const sim::BatchItem& item : items) inputs.push_back(item.run->inputs);
+    for (const sim::Variant& v : plan.variants) {
+      for (const sim::RunPlan& r : v.runs) inputs.push_back(r.inputs);
+    }
     const sim::ShardManifest manifest{outline, sim::plan_hash(plan), sim::software_json(), *shard,
                                       fs::absolute(scenario).lexically_normal().string(), sets,
                                       sim::merged_inputs(inputs)};

@@ -37,7 +37,8 @@ const char* kVariants[] = {"variant_000", "variant_001", "variant_002"};
 // summary.json without what depends on the clock.
 nlohmann::json metrics_of(const fs::path& summary) {
   nlohmann::json j = nlohmann::json::parse(testing::read_text(summary));
-  for (const char* key : {"wall_seconds", "real_time_factor", "timing"}) j.erase(key);
+  // And the command lines, which differ between shards and the unsharded run.
+  for (const char* key : {"wall_seconds", "real_time_factor", "timing", "commands"}) j.erase(key);
   for (auto& run : j["per_run"]) run.erase("wall_seconds"), run.erase("real_time_factor");
   return j;
 }
