@@ -107,6 +107,7 @@ int cmd_train(const Argv& argv) {
   // The same rule as an output folder's, for the three files it writes.
   nn::scan_dataset(*data);  // a bad folder is refused before anything is replaced
   const std::filesystem::path model_file = *out;
+  if (std::filesystem::is_directory(model_file)) throw InputError(model_file.string() + ": is a folder, not a model file");
   io::claim_output_files({model_file, nn::checkpoint_path(model_file), model_file.string() + ".json"},
                          output_rule(*args, "--out " + *out, true));
   ProgressPrinter printer;

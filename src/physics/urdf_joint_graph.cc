@@ -17,7 +17,7 @@ void check_joint_graph(const std::string& xml, const std::filesystem::path& file
     throw InputError(file.string() + ": not a URDF: no XML element in the file (a URDF is XML with a <robot> element)");
   }
   if (doc.Error()) {
-    throw InputError(file.string() + ": <robot>: not well-formed XML (line " + std::to_string(doc.ErrorRow()) + ": " +
+    throw InputError(file.string() + ": <robot>: not a valid URDF: not well-formed XML (line " + std::to_string(doc.ErrorRow()) + ": " +
                      doc.ErrorDesc() + ")");
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");

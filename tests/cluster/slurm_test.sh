@@ -246,7 +246,8 @@ wall-clock and timing fields."""
 import json, pathlib, sys
 
 plain, merged = map(pathlib.Path, sys.argv[1:])
-TIMING = {"wall_seconds", "real_time_factor", "timing"}
+# and but for the command lines, which differ between the shards and the plain run.
+TIMING = {"wall_seconds", "real_time_factor", "timing", "command", "commands"}
 problems = []
 
 def strip(x):
