@@ -21,7 +21,8 @@ std::string metres(double x) {
 void RowsSpec::validate(const config::Checker& c) const {
   if (plant_spacing_m > length_m) c.fail("plant_spacing_m", "must be <= " + c.other("length_m", metres(length_m)), plant_spacing_m);
   if (jitter_m >= plant_spacing_m / 4) {
-    c.fail("jitter_m", "must be < a quarter of " + c.other("plant_spacing_m", metres(plant_spacing_m)) + " so plants keep their order",
+    c.fail("jitter_m", "must be < plant_spacing_m / 4 (" + metres(plant_spacing_m / 4) + ", " +
+                           c.other("plant_spacing_m", metres(plant_spacing_m)) + ") so plants keep their order",
            jitter_m);
   }
   // The outermost row is an offset of row 0 by (count - 1) pitches; it must
