@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -103,13 +104,11 @@ std::optional<Fit> fit_side(const std::vector<EdgeSample>& samples, const Robust
 
 double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
 
-// Each side's edge line: the crop back-projected into the base frame, its
-// edge per distance bin on either side of `line`, a line through each side's
-// edges (nullopt for a side without enough of them).
-std::array<std::optional<Fit>, 2> fit_sides(const cv::Mat& mask, const cv::Mat& depth_m, const CameraGeometry& camera,
-                                            const CentreLine& line, double reach, const RobustParams& p) {
-  const int bins = std::max(1, static_cast<int>(std::ceil(p.range_m / p.bin_m)));
-  std::array<std::vector<BinEdge>, 2> edge{std::vector<BinEdge>(bins), std::vector<BinEdge>(bins)};
+// The crop back-projected into the base frame (x ahead, y left): the points
+// at least min_height_m above the ground and from 0 to range_m ahead.
+std::vector<Eigen::Vector2d> crop_points(const cv::Mat& mask, const cv::Mat& depth_m, const CameraGeometry& camera,
+                                         double range_m, const RobustParams& p) {
+  std::vector<Eigen::Vector2d> points;
   const Eigen::Matrix3d R = camera.base_from_camera.linear();
   const Eigen::Vector3d t = camera.base_from_camera.translation();
   for (int i = 0; i < mask.rows; i += kPixelStride) {
@@ -121,13 +120,26 @@ std::array<std::optional<Fit>, 2> fit_sides(const cv::Mat& mask, const cv::Mat& 
       const double xc = d[j];
       const Eigen::Vector3d in_base = R * Eigen::Vector3d(xc, -(j + 0.5 - camera.cx) / camera.fx * xc,
                                                           zc_per_depth * xc) + t;
-      if (in_base.z() < p.min_height_m || in_base.x() < 0 || in_base.x() >= p.range_m) continue;
-      const double offset = in_base.y() - (line.y_at_reference_m + line.slope * (in_base.x() - kReferenceM));
-      const double inset = std::abs(offset);
-      if (inset > reach) continue;
-      edge[offset > 0 ? kLeft : kRight][static_cast<int>(in_base.x() / p.bin_m)].offer(
-          {in_base.x(), in_base.y(), inset});
+      if (in_base.z() < p.min_height_m || in_base.x() < 0 || in_base.x() >= range_m) continue;
+      points.emplace_back(in_base.x(), in_base.y());
     }
+  }
+  return points;
+}
+
+// Each side's edge line: the points' edge per distance bin on either side of
+// `line`, out to `reach` from it, and a line through each side's edges
+// (nullopt for a side without enough of them).
+std::array<std::optional<Fit>, 2> fit_sides(const std::vector<Eigen::Vector2d>& points, double range_m,
+                                            const CentreLine& line, double reach, const RobustParams& p) {
+  const int bins = std::max(1, static_cast<int>(std::ceil(range_m / p.bin_m)));
+  std::array<std::vector<BinEdge>, 2> edge{std::vector<BinEdge>(bins), std::vector<BinEdge>(bins)};
+  for (const Eigen::Vector2d& q : points) {
+    const double offset = q.y() - (line.y_at_reference_m + line.slope * (q.x() - kReferenceM));
+    const double inset = std::abs(offset);
+    if (inset > reach) continue;
+    const int bin = std::min(bins - 1, static_cast<int>(q.x() / p.bin_m));
+    edge[offset > 0 ? kLeft : kRight][bin].offer({q.x(), q.y(), inset});
   }
   std::array<std::optional<Fit>, 2> side;
   for (int s : {kLeft, kRight}) {
@@ -140,14 +152,65 @@ std::array<std::optional<Fit>, 2> fit_sides(const cv::Mat& mask, const cv::Mat& 
   return side;
 }
 
+// The value at `quantile` of `values` (not empty), reordering them.
+double quantile_of(std::vector<double>& values, double quantile) {
+  const auto at = values.begin() + static_cast<std::ptrdiff_t>(quantile * (values.size() - 1));
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
+// The corridor at the start, before any line is known: the robot stands in
+// it but may head towards a row, and a line straight ahead would then cut
+// that row and put it on the wrong side. Seen along the rows' direction the
+// crop, projected across it, leaves its widest free gap around the robot (a
+// row projects to a sharp edge); along any other direction each row smears
+// into the gap. The line is that gap's middle along that direction; nullopt
+// while the crop does not bound a gap on both sides.
+std::optional<CentreLine> find_corridor(const std::vector<Eigen::Vector2d>& points, const RobustParams& p) {
+  // The innermost few points bound the gap, not the very innermost (mask noise).
+  constexpr double kGapQuantile = 0.02;
+  constexpr double kSlopeStep = 0.01;
+  const double max_slope = std::tan(p.start_max_heading_deg * std::numbers::pi / 180);
+  std::optional<CentreLine> best;
+  double widest = 0;
+  std::array<std::vector<double>, 2> inset;
+  for (double slope = -max_slope; slope <= max_slope + 1e-9; slope += kSlopeStep) {
+    inset[kLeft].clear();
+    inset[kRight].clear();
+    // Offsets across the line of this direction through the robot (x = y = 0).
+    for (const Eigen::Vector2d& q : points) {
+      const double offset = q.y() - slope * q.x();
+      inset[offset > 0 ? kLeft : kRight].push_back(std::abs(offset));
+    }
+    if (static_cast<int>(std::min(inset[kLeft].size(), inset[kRight].size())) < p.edge_min_points) continue;
+    const double left = quantile_of(inset[kLeft], kGapQuantile), right = quantile_of(inset[kRight], kGapQuantile);
+    const double width = (left + right) / std::hypot(1.0, slope);  // across the rows, not along y
+    if (width > widest) {
+      widest = width;
+      best = CentreLine{slope * kReferenceM + 0.5 * (left - right), slope};
+    }
+  }
+  return best;
+}
 
 }  // namespace
 
 RobustRowController::RobustRowController(const ControllerParams& params, const CameraGeometry& camera)
-    : params_(params), camera_(camera), half_width_m_(params.robust.initial_half_width_m) {
+    : params_(params), camera_(camera) {
   if (!(camera.fx > 0) || !(camera.fy > 0)) {
     throw std::invalid_argument("RobustRowController: the camera's focal lengths must be > 0");
   }
+}
+
+// The near band's reach ahead: at least band_span_m of row beyond where the
+// camera's view first takes in an inner edge at the half-width (learned,
+// else the largest looked for), so that wide rows are seen on both sides.
+double RobustRowController::band_range_m() const {
+  const RobustParams& p = params_.robust;
+  const double half_width = width_known_ ? half_width_m_ : p.max_half_width_m;
+  // Where the horizontal field of view (tan = cx / fx) is half_width wide.
+  const double edge_enters_view = camera_.base_from_camera.translation().x() + half_width * camera_.fx / camera_.cx;
+  return std::max(p.range_m, edge_enters_view + p.band_span_m);
 }
 
 // The centre line is fixed in the field: re-express it in the base frame
@@ -195,9 +258,16 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   if (odometry) move_by(*odometry);
 
   // 1-2. Each side's edge line, relative to the centre line carried over
-  // from the last frame.
-  const double reach = width_known_ ? half_width_m_ + p.side_margin_m : p.max_half_width_m;
-  std::array<std::optional<Fit>, 2> side = fit_sides(mask, depth_m, camera_, line_, reach, p);
+  // from the last frame; until the width is known, relative to the corridor
+  // found around the robot (start-up).
+  const bool tracking = width_known_;
+  const double range = band_range_m();
+  const std::vector<Eigen::Vector2d> points = crop_points(mask, depth_m, camera_, range, p);
+  if (!tracking) {
+    if (const auto corridor = find_corridor(points, p)) line_ = *corridor;
+  }
+  const double reach = tracking ? half_width_m_ + p.side_margin_m : p.max_half_width_m;
+  std::array<std::optional<Fit>, 2> side = fit_sides(points, range, line_, reach, p);
 
   // A side far from where the last line put it (a fit to the wrong plants,
   // a row seen through a hole) is no measurement.
@@ -238,16 +308,21 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   if (side[kLeft] && side[kRight]) {
     measured = {0.5 * (side[kLeft]->y_at_reference + side[kRight]->y_at_reference),
                 0.5 * (side[kLeft]->slope + side[kRight]->slope)};
-  } else if (side[kLeft]) {
-    measured = {side[kLeft]->y_at_reference - half_width_m_, side[kLeft]->slope};
-  } else if (side[kRight]) {
-    measured = {side[kRight]->y_at_reference + half_width_m_, side[kRight]->slope};
+  } else if (side[kLeft] || side[kRight]) {
+    // One side: the centre lies the learned half-width from it. Before any
+    // width was learned it gives only the direction, and the centre stays
+    // where the start-up put it (an assumed width would move it to the
+    // wrong place on rows wider or narrower than assumed).
+    const Fit& one = side[kLeft] ? *side[kLeft] : *side[kRight];
+    const double towards_centre = side[kLeft] ? -half_width_m_ : half_width_m_;
+    measured = {width_known_ ? one.y_at_reference + towards_centre : line_.y_at_reference_m, one.slope};
   }
   if (measured) {
     // The offset where the data is, as measured; the direction, noisier
-    // (a short fit's slope), blended into the last one (at the start: straight
-    // ahead, as the robot starts roughly along the row).
-    const double slope = line_.slope + p.heading_smoothing * (measured->slope - line_.slope);
+    // (a short fit's slope), blended into the last one once tracking. At the
+    // start it is taken as fitted: a robot started heading towards a row
+    // has no last direction worth keeping.
+    const double slope = tracking ? line_.slope + p.heading_smoothing * (measured->slope - line_.slope) : measured->slope;
     line_ = {measured->y_at_reference_m, slope};
   }
   const bool seen = measured.has_value();

@@ -32,6 +32,7 @@ constexpr double kSpacing = 0.4;
 // labelled weed) at the given places.
 struct Rows {
   double row_end_m = 12;
+  double half_gap_m = kHalfGap;  // the rows' plant centres at +-half_gap_m
   std::vector<int> missing_left;  // plant indices
   std::vector<Eigen::Vector2d> weeds;
 };
@@ -50,8 +51,9 @@ Scene make_scene(const Rows& rows) {
                              {box_mesh(0.1, 0.1, 0.4), box_mesh(0.1, 0.1, 0.4), box_mesh(0.1, 0.1, 0.4)});
   for (int k = 0; k * kSpacing <= rows.row_end_m + 1e-9; ++k) {
     const bool missing = std::find(rows.missing_left.begin(), rows.missing_left.end(), k) != rows.missing_left.end();
-    if (!missing) s.field.plants.push_back(instance(field::InstanceKind::kLavender, plant, {k * kSpacing, kHalfGap, 0}));
-    s.field.plants.push_back(instance(field::InstanceKind::kLavender, plant, {k * kSpacing, -kHalfGap, 0}));
+    const double x = k * kSpacing;
+    if (!missing) s.field.plants.push_back(instance(field::InstanceKind::kLavender, plant, {x, rows.half_gap_m, 0}));
+    s.field.plants.push_back(instance(field::InstanceKind::kLavender, plant, {x, -rows.half_gap_m, 0}));
   }
   for (const auto& w : rows.weeds) s.field.weeds.push_back(instance(field::InstanceKind::kWeed, weed, {w.x(), w.y(), 0}));
   return s;
@@ -92,8 +94,7 @@ TEST(RobustFollower, EstimatesOffsetHeadingAndWidthFromRenderedRows) {
       Drive drive({});
       const double yaw = yaw_deg * std::numbers::pi / 180;
       Decision d;
-      // The direction settles from the start's straight-ahead line
-      // (heading_smoothing) over some frames.
+      // The same view over some frames: the estimate settles.
       for (int k = 0; k < 15; ++k) d = drive.at(1.5, lateral, yaw);
       ASSERT_TRUE(d.row) << lateral << " " << yaw_deg;
       EXPECT_TRUE(d.row->left_seen && d.row->right_seen);
@@ -107,6 +108,41 @@ TEST(RobustFollower, EstimatesOffsetHeadingAndWidthFromRenderedRows) {
         EXPECT_LT(d.command.omega * lateral, 0);
       }
     }
+  }
+}
+
+TEST(RobustFollower, StartHeadingTowardsARowIsReadAsSuchOnTheFirstFrame) {
+  // Started off centre and heading towards the nearer row, up to the start
+  // grid's corners: a line straight ahead would cut that row, put it on the
+  // wrong side and turn the robot further into it.
+  for (const double lateral : {-0.25, -0.2, 0.2, 0.25}) {
+    for (const double yaw_deg : {12.0, 15.0}) {
+      const double towards_row = lateral > 0 ? yaw_deg : -yaw_deg;
+      const double yaw = towards_row * std::numbers::pi / 180;
+      Drive drive({});
+      const Decision d = drive.at(1.5, lateral, yaw);
+      ASSERT_TRUE(d.row) << lateral << " " << towards_row;
+      EXPECT_NEAR(d.row->heading_rad, -yaw, 0.03) << lateral << " " << towards_row;
+      EXPECT_NEAR(d.row->lateral_m, -lateral / std::cos(yaw), 0.03) << lateral << " " << towards_row;
+      // The first command already turns away from the row.
+      EXPECT_LT(d.command.omega * yaw, 0) << lateral << " " << towards_row;
+    }
+  }
+}
+
+TEST(RobustFollower, LearnsTheHalfWidthOfNarrowAndWideRowsFromBothSides) {
+  // Inner edges 0.25 m (a 1.2 m pitch of mature plants) and 1.15 m (2.6 m of
+  // young ones) from the centre; started 0.1 m off it.
+  for (const double half_gap : {0.4, 1.3}) {
+    Rows rows;
+    rows.half_gap_m = half_gap;
+    Drive drive(rows);
+    Decision d;
+    for (double x = 1.0; x < 2.0; x += 0.1) d = drive.at(x, 0.1);
+    ASSERT_TRUE(d.row) << half_gap;
+    EXPECT_TRUE(d.row->left_seen && d.row->right_seen) << half_gap;
+    EXPECT_NEAR(d.row->half_width_m, half_gap - kBoxHalf, 0.03) << half_gap;
+    EXPECT_NEAR(d.row->lateral_m, -0.1, 0.02) << half_gap;
   }
 }
 

@@ -12,8 +12,9 @@ namespace lavender::control {
 // The robust follower's own keys (robust.h; docs/controller.md#robust). The
 // defaults were measured on varied 8-10 m rows (docs/controller.md).
 struct RobustParams {
-  // Crop farther ahead of the base than this is ignored: past 2.5 m a
-  // canopy edge is a few pixels wide and a curve bends the line fit.
+  // Crop farther ahead of the base than this is ignored (unless wide rows
+  // need more: band_span_m): past 2.5 m a canopy edge is a few pixels wide
+  // and a curve bends the line fit.
   double range_m = 2.5;
   // The pure-pursuit target lies on the centre line this far ahead of the
   // base, near the rows' part that the camera sees (from about 1.1 m), where
@@ -36,13 +37,20 @@ struct RobustParams {
   double min_span_m = 0.5;
   // Crop lower than this above the ground is not a canopy (mask noise on soil).
   double min_height_m = 0.05;
-  // Until both sides have been seen once the half-width is unknown: edges
-  // are looked for out to max_half_width_m (a robot started off centre sees
-  // one row nearer than the other), and one side alone is taken to lie
-  // initial_half_width_m from the centre (the default field's 1.45 m pitch
-  // less a mature canopy, halved).
-  double max_half_width_m = 0.9;
-  double initial_half_width_m = 0.45;
+  // Until both sides have been seen together the half-width is unknown (it
+  // is learned from such frames only, whatever the field's pitch): edges are
+  // looked for out to max_half_width_m (a 2.6 m pitch of young plants leaves
+  // about 1.15 m; a robot started off centre sees one row nearer than the
+  // other), and one side alone gives the rows' direction but not the centre.
+  double max_half_width_m = 1.4;
+  // The near band reaches at least band_span_m of row beyond where the view
+  // first takes in a row's inner edge at the (learned, else the largest)
+  // half-width, and at least range_m: wide rows enter the view farther
+  // ahead, and a fit needs a stretch of them.
+  double band_span_m = 1.0;
+  // At the start the robot may head towards a row: the corridor is looked
+  // for over directions up to this far either side of straight ahead.
+  double start_max_heading_deg = 25;
   // A side's edge is looked for up to this far beyond the tracked half-width:
   // far enough for a robot 0.2 m off centre, short of the next row.
   double side_margin_m = 0.3;
@@ -87,7 +95,8 @@ struct RobustParams {
     v("min_span_m", min_span_m, config::positive());
     v("max_half_width_m", max_half_width_m, config::positive());
     v("min_height_m", min_height_m, config::non_negative());
-    v("initial_half_width_m", initial_half_width_m, config::positive());
+    v("band_span_m", band_span_m, config::positive());
+    v("start_max_heading_deg", start_max_heading_deg, config::in_open_range(0, 60));
     v("side_margin_m", side_margin_m, config::positive());
     v("trim_m", trim_m, config::positive());
     v("width_jump_m", width_jump_m, config::positive());

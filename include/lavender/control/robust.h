@@ -13,7 +13,12 @@
 //     offset by the tracked half-width, gives the centre;
 //   - centring with heading: the target point lies on the fitted centre line
 //     lookahead_m ahead, so the rows' direction and the offset both steer,
-//     with no steady offset.
+//     with no steady offset;
+//   - any pitch, any start: the corridor is first found as the widest free
+//     gap around the robot over directions within start_max_heading_deg
+//     (so a start heading towards a row is corrected), the half-width is
+//     learned only from frames that see both sides, and the near band
+//     reaches far enough ahead to see both sides of wide rows.
 // One object per run; step() once per camera frame.
 #pragma once
 
@@ -58,12 +63,13 @@ class RobustRowController {
 
  private:
   void move_by(const geometry::Pose2& odometry);
+  double band_range_m() const;
 
   ControllerParams params_;
   CameraGeometry camera_;
   CentreLine line_;                        // the corridor's centre, in the base frame now
   double half_width_m_ = 0;                // tracked distance from the centre to each row's inner edge
-  bool width_known_ = false;               // both sides have been fitted together once
+  bool width_known_ = false;               // both sides have been fitted together once (tracking)
   bool seen_once_ = false;                 // a side has been fitted since the start
   double unseen_m_ = 0;                    // travelled since a side was last fitted
   bool seen_last_frame_ = false;           // a side was fitted on the last frame
