@@ -104,6 +104,21 @@ std::optional<Fit> fit_side(const std::vector<EdgeSample>& samples, const Robust
 
 double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
 
+// The share of v_max to drive at while the robot heads away from the centre
+// line by more than slow_heading_deg off the rows' direction: in
+// proportion, so that the same yaw rate turns it on a tighter arc (a start
+// heading towards the nearer row turns away before reaching it). Heading
+// towards the centre it keeps its speed: a tighter arc there only swings
+// its rear into the nearer row. Tracking stays within that heading.
+double speed_share(const RowEstimate& row, const RobustParams& p) {
+  // The centre lies left (lateral > 0) and the rows turn left relative to
+  // the robot (heading > 0): the robot heads right, away from it.
+  const bool heading_away = row.lateral_m * row.heading_rad > 0;
+  const double slow_from = p.slow_heading_deg * std::numbers::pi / 180;
+  if (!heading_away || std::abs(row.heading_rad) <= slow_from) return 1.0;
+  return slow_from / std::abs(row.heading_rad);
+}
+
 // The crop back-projected into the base frame (x ahead, y left): the points
 // at least min_height_m above the ground and from 0 to range_m ahead.
 std::vector<Eigen::Vector2d> crop_points(const cv::Mat& mask, const cv::Mat& depth_m, const CameraGeometry& camera,
@@ -350,13 +365,13 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   }
 
   // 5. Pure pursuit to the centre line's point lookahead_m ahead: the arc
-  // through it tangent to the robot's heading has curvature 2 y / (L^2 + y^2).
+  // through it tangent to the robot's heading has curvature 2 y / (L^2 + y^2),
+  // the yaw rate that follows it at v_max; slower when heading off the rows.
   const double L = p.lookahead_m, y = line_.y_at_reference_m + line_.slope * (L - kReferenceM);
   const double curvature = 2.0 * y / (L * L + y * y);
-  const double v = params_.v_max;
-  const double target = clamp_abs(p.turn_gain * v * curvature, params_.omega_max);
+  const double target = clamp_abs(p.turn_gain * params_.v_max * curvature, params_.omega_max);
   omega_ += clamp_abs(target - omega_, p.omega_step_radps);
-  out.command = {v, omega_};
+  out.command = {params_.v_max * speed_share(*out.row, p), omega_};
   return out;
 }
 

@@ -83,6 +83,11 @@ struct RobustParams {
   double turn_gain = 4.0;
   // Largest change of the yaw-rate command from one frame to the next.
   double omega_step_radps = 0.4;
+  // Heading away from the centre line by more than this off the rows'
+  // direction, the robot slows in proportion (v = v_max * slow_heading_deg /
+  // heading) while keeping the yaw rate of v_max: a tighter arc, as a start
+  // heading towards the nearer row needs.
+  double slow_heading_deg = 6;
 
   template <class V>
   void visit(V& v) {
@@ -107,6 +112,7 @@ struct RobustParams {
     v("end_confirm_m", end_confirm_m, config::non_negative());
     v("turn_gain", turn_gain, config::positive());
     v("omega_step_radps", omega_step_radps, config::positive());
+    v("slow_heading_deg", slow_heading_deg, config::in_open_range(0, 90));
   }
 };
 
