@@ -47,7 +47,7 @@ struct RobustParams {
   // first takes in a row's inner edge at the (learned, else the largest)
   // half-width, and at least range_m: wide rows enter the view farther
   // ahead, and a fit needs a stretch of them.
-  double band_span_m = 1.0;
+  double band_span_m = 1.5;
   // At the start the robot may head towards a row: the corridor is looked
   // for over directions up to this far either side of straight ahead.
   double start_max_heading_deg = 25;
