@@ -181,12 +181,16 @@ double quantile_of(std::vector<double>& values, double quantile) {
 // row projects to a sharp edge); along any other direction each row smears
 // into the gap. The line is that gap's middle along that direction; nullopt
 // while the crop does not bound a gap on both sides.
-std::optional<CentreLine> find_corridor(const std::vector<Eigen::Vector2d>& points, const RobustParams& p) {
+struct Corridor {
+  CentreLine line;
+  double half_width_m = 0;  // half the gap, across the rows
+};
+std::optional<Corridor> find_corridor(const std::vector<Eigen::Vector2d>& points, const RobustParams& p) {
   // The innermost few points bound the gap, not the very innermost (mask noise).
   constexpr double kGapQuantile = 0.02;
   constexpr double kSlopeStep = 0.01;
   const double max_slope = std::tan(p.start_max_heading_deg * std::numbers::pi / 180);
-  std::optional<CentreLine> best;
+  std::optional<Corridor> best;
   double widest = 0;
   std::array<std::vector<double>, 2> inset;
   for (double slope = -max_slope; slope <= max_slope + 1e-9; slope += kSlopeStep) {
@@ -202,7 +206,7 @@ std::optional<CentreLine> find_corridor(const std::vector<Eigen::Vector2d>& poin
     const double width = (left + right) / std::hypot(1.0, slope);  // across the rows, not along y
     if (width > widest) {
       widest = width;
-      best = CentreLine{slope * kReferenceM + 0.5 * (left - right), slope};
+      best = Corridor{{slope * kReferenceM + 0.5 * (left - right), slope}, 0.5 * width};
     }
   }
   return best;
@@ -278,11 +282,19 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   const bool tracking = width_known_;
   const double range = band_range_m();
   const std::vector<Eigen::Vector2d> points = crop_points(mask, depth_m, camera_, range, p);
-  if (!tracking) {
-    if (const auto corridor = find_corridor(points, p)) line_ = *corridor;
-  }
   const double reach = tracking ? half_width_m_ + p.side_margin_m : p.max_half_width_m;
-  std::array<std::optional<Fit>, 2> side = fit_sides(points, range, line_, reach, p);
+  std::array<std::optional<Fit>, 2> side;
+  if (!tracking) {
+    // The corridor found stands only if a side fits along it.
+    if (const auto corridor = find_corridor(points, p)) {
+      side = fit_sides(points, range, corridor->line, reach, p);
+      if (side[kLeft] || side[kRight]) {
+        line_ = corridor->line;
+        half_width_m_ = corridor->half_width_m;  // reported until both sides give it
+      }
+    }
+  }
+  if (!side[kLeft] && !side[kRight]) side = fit_sides(points, range, line_, reach, p);
 
   // A side far from where the last line put it (a fit to the wrong plants,
   // a row seen through a hole) is no measurement.
