@@ -52,6 +52,22 @@ TEST(Plot, SeriesAreClippedToTheDataArea) {
   EXPECT_EQ(cv::countNonZero(red) , cv::countNonZero(red(a)));
 }
 
+// Long y tick labels (a sweep's RMSE in tenths of a millimetre) widen the
+// left margin instead of running off the picture's edge.
+TEST(Plot, LongYTickLabelsFitBesideTheAxis) {
+  Plot narrow(800, 400), wide(800, 400);
+  narrow.ylabel("y").y_range(0, 1).line({0, 1}, {0, 1}, {colour::kRed, 1, false});
+  wide.ylabel("RMSE [m]").y_range(0.02340, 0.02352).line({0, 1}, {0.02340, 0.02352}, {colour::kRed, 1, false});
+  EXPECT_EQ(narrow.area().x, 80);
+  EXPECT_GT(wide.area().x, 80);
+  // Nothing but the axis title in the left 30 columns: the labels start right of it.
+  const cv::Mat img = wide.render();
+  const cv::Rect a = wide.area();
+  cv::Mat dark;
+  cv::inRange(img(cv::Rect(26, a.y, 4, a.height)), cv::Scalar(0, 0, 0), cv::Scalar(120, 120, 120), dark);
+  EXPECT_EQ(cv::countNonZero(dark), 0);
+}
+
 TEST(Plot, DashedLinesHaveGaps) {
   Plot solid(400, 200), dashed(400, 200);
   for (Plot* p : {&solid, &dashed}) p->x_range(0, 1).y_range(0, 1).legend(LegendPlace::kNone);

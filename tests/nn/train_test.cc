@@ -1,5 +1,6 @@
 #include "lavender/nn/train.h"
 
+#include <cmath>
 #include <fstream>
 #include <numeric>
 
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lavender/common/error.h"
+#include "lavender/nn/eval.h"
 #include "toy_data.h"
 
 namespace lavender::nn {
@@ -55,6 +57,27 @@ TEST(Train, LossFallsOnAToyDataset) {
   EXPECT_EQ(SegmentationModel::load(dir / "model.pt").config().arch, "small");
   for (std::size_t i = 0; i < r.step_losses.size(); ++i) std::cout << "step " << i + 1 << " loss " << r.step_losses[i] << "\n";
   for (const auto& e : r.history) std::cout << "epoch " << e.epoch << " loss " << e.train_loss << " val IoU " << e.val_iou << "\n";
+}
+
+// Validation IoU is eval-seg's: with no crop in the frames, a model that
+// finds none has no IoU (NaN, "n/a"), one that finds some has 0; never 1.
+TEST(Train, ValidationIouIsEvalSegsWhereNoFrameHasCrop) {
+  const auto dir = fresh_dir("train_no_crop");
+  testing::write_toy_dataset(dir / "data", 8, 96, 3);
+  for (int i = 0; i < 8; ++i) io::write_gray(mask_path(dir / "data", frame_id(i)), cv::Mat::zeros(96, 96, CV_8U));
+  const TrainResult r = train(dir / "data", dir / "model.pt", tiny_params(1), {}, {});
+  ASSERT_EQ(r.history.size(), 1u);
+  const SegmentationModel model = SegmentationModel::load(dir / "model.pt");
+  PixelCounts counts;  // every frame: the validation split is among them
+  for (int i = 0; i < 8; ++i) {
+    counts.add(cv::Mat::zeros(96, 96, CV_8U), model.predict_mask(io::read_rgb(rgb_path(dir / "data", frame_id(i)))));
+  }
+  if (counts.fp == 0) {
+    EXPECT_TRUE(std::isnan(r.best_val_iou)) << r.best_val_iou;
+  } else {
+    EXPECT_TRUE(std::isnan(r.best_val_iou) || r.best_val_iou == 0.0) << r.best_val_iou;
+  }
+  EXPECT_NE(r.best_val_iou, 1.0);
 }
 
 TEST(Train, ResumeContinuesExactlyAsAnUninterruptedRun) {

@@ -68,7 +68,7 @@ TEST(Rmse, NoProgressNoSamples) {
   Metrics m;
   compute_rmse(t, 10.0, 0.05, m);
   EXPECT_EQ(m.rmse_samples, 0);
-  EXPECT_EQ(m.rmse_m, 0.0);
+  EXPECT_TRUE(std::isnan(m.rmse_m)) << "no samples, no RMSE (null in JSON), not 0";
 }
 
 TEST(PathLength, CountsOnlyStepsInsideTheRow) {

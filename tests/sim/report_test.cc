@@ -134,7 +134,7 @@ TEST(SummaryJson, ExactlyTheRequiredTopLevelKeys) {
   const std::set<std::string> expected = {"runs",          "successes",    "success_rate", "rmse_mean_m",
                                           "rmse_std_m",    "total_path_m", "sim_seconds",  "wall_seconds",
                                           "real_time_factor", "per_run",   "config_given", "config_used",
-                                          "timing",        "software"};
+                                          "timing",        "inputs",       "commands",     "software"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["runs"], 3);
   EXPECT_EQ(j["successes"], 3);
