@@ -202,19 +202,15 @@ int cmd_dataset(const Argv& argv) {
   const std::uint64_t seed = std::stoull(seed_text);
   std::vector<std::string> lightings;
   {
-    std::stringstream in(args->value_or("--lighting", "nominal,low_sun,overcast,passing_clouds"));
-    const std::string list = in.str();
+    const std::string list = args->value_or("--lighting", "nominal,low_sun,overcast,passing_clouds");
+    // A comma after the list makes getline return its last name, empty ones included ("a," ends in "").
+    std::stringstream in(list + ",");
     for (std::string k; std::getline(in, k, ',');) {
       if (std::find(kLightings.begin(), kLightings.end(), k) == kLightings.end()) {
         throw InputError("--lighting: must list nominal, low_sun, overcast or passing_clouds, got " +
                          (k.empty() ? "an empty name in \"" + list + "\"" : k));
       }
       lightings.push_back(k);
-    }
-    // "a," ends in an empty name that getline does not return.
-    if (lightings.empty() || list.back() == ',') {
-      throw InputError("--lighting: must list nominal, low_sun, overcast or passing_clouds, got an empty name in \"" +
-                       list + "\"");
     }
   }
   for (const auto& w : worlds) field::load_world(w);  // every world checked before any work

@@ -121,7 +121,6 @@ void check_output_folder(const fs::path& dir, const OutputRule& rule) {
 }
 
 void claim_output_files(const std::vector<fs::path>& files, const OutputRule& rule) {
-  check_path_lengths(".", rule);
   std::vector<fs::path> existing;
   std::error_code ec;
   for (const fs::path& f : files) {

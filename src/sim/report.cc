@@ -539,8 +539,7 @@ std::string table_markdown(const std::vector<RunResult>& runs, const std::string
   out << "RMSE: lateral error to the corridor centerline, sampled every " << fixed(order.front()->metrics.rmse_spacing_m, 3)
       << " m of arc length over the part of the row each run drove. Overall: mean ± sample standard deviation "
          "(n − 1) over the "
-      << st.rmse_runs << " of " << st.runs << " run" << (st.runs == 1 ? "" : "s")
-      << " that drove part of the row, failed runs included.\n";
+      << st.rmse_runs << " of " << count_of(st.runs, "run") << " that drove part of the row, failed runs included.\n";
   for (const RunResult* r : order) {
     if (r->coverage) out << "\n" << corridor_table_markdown(*r);
   }
