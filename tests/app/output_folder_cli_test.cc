@@ -96,8 +96,10 @@ TEST(OutputFolderCli, AFolderInUseIsRefusedNamingTheProcess) {
 
 TEST(OutputFolderCli, APathTooLongIsRefusedBeforeAnyRun) {
   ScratchDir dir("output_long");
+  // 4060-4110 characters: a folder the system can make, whose run files
+  // (".../run_00_seed_1/trajectory.tum.tmp.N", 41 more) it cannot.
   std::string out = dir.path().string();
-  while (out.size() < 4000) out += "/" + std::string(200, 'd');
+  while (out.size() < 4060) out += "/" + std::string(50, 'd');
   const auto r = run_lavender("run " + kSmoke + kShort + " --out " + out);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("the folder's path is too long"));
