@@ -21,7 +21,7 @@
 #include "lavender/perception/params.h"
 #include "lavender/replay/overlay.h"
 #include "lavender/replay/recording.h"
-#include "lavender/sim/run.h"
+#include "lavender/sim/controller_camera.h"
 #include "segmenters.h"
 
 namespace lavender::app {

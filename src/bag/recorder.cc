@@ -45,42 +45,42 @@ class BagRecorder final : public sim::RunRecorder {
     fs::remove(part_, ignored);
   }
 
-  void begin(const sim::World&, sim::RunState& run) override {
+  void begin(sim::RunState& run) override {
     // The bag holds colour even when the segmenter does not read it.
-    run.outputs = render::RenderOutputs::kAll;
-    every_ = run.params.loop.trajectory_every_ticks;
+    run.render_all_outputs();
+    every_ = run.params().loop.trajectory_every_ticks;
     bag_ = std::make_unique<ros_io::Writer>(part_.string());
     bag_->tf(topics_.tf_static, 0,
-             {mount_transform(run.params.camera.mount),
+             {mount_transform(run.params().camera.mount),
               ros_io::Transform::of(frame::kCamera, frame::kOptical, ros_io::camera_from_optical())});
   }
 
-  void after(sim::Stage stage, const sim::World&, const sim::RunState& run) override {
+  void after(sim::Stage stage, const sim::RunState& run) override {
     const double t = run.t_s();
     switch (stage) {
       case sim::Stage::kSense:
-        if (!run.camera_tick) return;
-        bag_->image(topics_.rgb, t, run.frame.rgb, "rgb8", frame::kOptical);
+        if (!run.camera_tick()) return;
+        bag_->image(topics_.rgb, t, run.frame().rgb, "rgb8", frame::kOptical);
         // The renderer's floats as the controller reads them: the robust
         // follower places the crop by its depth, so millimetres would change
         // its decisions.
-        bag_->image(topics_.depth, t, run.frame.depth_m, "32FC1", frame::kOptical);
-        bag_->camera_info(topics_.camera_info, t, camera_info(run.params.camera));
-        bag_->image(topics_.labels, t, run.frame.label, "mono8", frame::kOptical);
+        bag_->image(topics_.depth, t, run.frame().depth_m, "32FC1", frame::kOptical);
+        bag_->camera_info(topics_.camera_info, t, camera_info(run.params().camera));
+        bag_->image(topics_.labels, t, run.frame().label, "mono8", frame::kOptical);
         // The odometry the controller reads at this frame, at its stamp,
         // unless the row just written (sample of the last tick) holds it.
-        if (run.tick == 0 || (run.tick - 1) % every_ != 0) write_odometry(run, t);
+        if (run.tick() == 0 || (run.tick() - 1) % every_ != 0) write_odometry(run, t);
         return;
       case sim::Stage::kPerceive:
         // A coverage run has no mask on the headland (nothing segments there).
-        if (run.camera_tick && !run.mask.empty()) bag_->image(topics_.mask, t, run.mask * 255, "mono8", frame::kOptical);
+        if (run.camera_tick() && !run.mask().empty()) bag_->image(topics_.mask, t, run.mask() * 255, "mono8", frame::kOptical);
         return;
       case sim::Stage::kDecide:
-        if (run.camera_tick) bag_->twist(topics_.cmd_vel, t, run.decision.command.v, run.decision.command.omega);
+        if (run.camera_tick()) bag_->twist(topics_.cmd_vel, t, run.decision().command.v, run.decision().command.omega);
         return;
       case sim::Stage::kRecord:
         // The rows of trajectory.csv: the sample of tick k is its row k - 1.
-        if ((run.tick - 1) % every_ == 0) write_poses(run, t);
+        if ((run.tick() - 1) % every_ == 0) write_poses(run, t);
         return;
       default:
         return;
@@ -95,7 +95,7 @@ class BagRecorder final : public sim::RunRecorder {
 
  private:
   void write_poses(const sim::RunState& run, double t) {
-    const physics::RobotState& s = run.physics->robot_state();
+    const physics::RobotState& s = run.robot();
     bag_->odometry(topics_.ground_truth, t, ros_io::Transform::of(frame::kWorld, frame::kBase, s.world_from_base),
                    s.velocity_in_base, s.angular_velocity_in_base);
     write_odometry(run, t);
@@ -104,7 +104,7 @@ class BagRecorder final : public sim::RunRecorder {
   // Wheel odometry (sim/odometry.h): planar, from the start pose, drifting;
   // the yaw stored so that replay reads back the loop's double.
   void write_odometry(const sim::RunState& run, double t) {
-    const sim::Odometry& o = run.odometry.state();
+    const sim::Odometry& o = run.odometry();
     const ros_io::Transform odom{frame::kOdom, frame::kBase, Eigen::Vector3d(o.pose.x, o.pose.y, 0.0),
                                  ros_io::exact_rotation(o.pose.yaw, 2)};
     bag_->odometry(topics_.odom, t, odom, {o.v_mps, 0, 0}, {0, 0, o.omega_radps});

@@ -81,17 +81,15 @@ void create_output_folder(const fs::path& dir, const std::string& label) {
   }
 }
 
-std::string sha256_of_file(const fs::path& file) {
-  check_input_file(file);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) refuse(file, "cannot read (" + system_reason(errno) + ")");
+namespace {
+
+// Feeds a SHA-256 from `read` (which appends chunks through `update`) and
+// returns the digest as hex.
+template <class Read>
+std::string sha256_hex(Read read) {
   const std::unique_ptr<EVP_MD_CTX, void (*)(EVP_MD_CTX*)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
   if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) throw std::runtime_error("SHA-256: cannot start");
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    EVP_DigestUpdate(ctx.get(), buffer, static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) refuse(file, "cannot read (" + system_reason(errno) + ")");
+  read([&](const char* data, std::size_t size) { EVP_DigestUpdate(ctx.get(), data, size); });
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int size = 0;
   EVP_DigestFinal_ex(ctx.get(), digest, &size);
@@ -99,6 +97,24 @@ std::string sha256_of_file(const fs::path& file) {
   std::string hex;
   for (unsigned int i = 0; i < size; ++i) hex += {kHex[digest[i] >> 4], kHex[digest[i] & 15]};
   return hex;
+}
+
+}  // namespace
+
+std::string sha256_of_file(const fs::path& file) {
+  check_input_file(file);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) refuse(file, "cannot read (" + system_reason(errno) + ")");
+  std::string hex = sha256_hex([&](const auto& update) {
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) update(buffer, static_cast<std::size_t>(in.gcount()));
+  });
+  if (in.bad()) refuse(file, "cannot read (" + system_reason(errno) + ")");
+  return hex;
+}
+
+std::string sha256_of_text(std::string_view text) {
+  return sha256_hex([&](const auto& update) { update(text.data(), text.size()); });
 }
 
 void write_file_atomic(const fs::path& file, std::string_view content) {

@@ -233,10 +233,10 @@ const std::vector<std::filesystem::path>& plant_files(const ScenarioParams& p, F
 }
 
 // Every file the run reads, hashed (provenance.h).
-nlohmann::json inputs_of(const ScenarioParams& p, const std::filesystem::path& scenario_file, FileChecks& checks) {
+nlohmann::json inputs_of(const ScenarioParams& p, const nlohmann::json& scenario, FileChecks& checks) {
   InputHasher& h = checks.hasher;
   nlohmann::json list = nlohmann::json::array();
-  list.push_back(h.entry("scenario", scenario_file));
+  list.push_back(scenario);
   list.push_back(h.entry("world", p.world.file));
   list.push_back(h.entry("urdf", p.robot.urdf));
   for (const auto& mesh : checks.urdfs.at(p.robot.urdf)) list.push_back(h.entry("robot mesh", mesh));
@@ -262,6 +262,17 @@ void check_files(const config::Document& doc, const RunPlan& run, const std::str
   check_robot(run.params, doc.origin_of("robot.urdf"), checks.urdfs);
 }
 
+// Where a scenario came from.
+struct ScenarioSource {
+  std::string label;             // for messages: the file, or the text's name
+  std::string stem;              // the plan's name when the scenario has none
+  std::filesystem::path folder;  // relative paths in it start here
+  std::filesystem::path file;    // the file; empty for text
+  std::string text;              // hashed for provenance when there is no file
+};
+
+Plan plan_from(config::Document base, const ScenarioSource& source, const std::vector<std::string>& cli_sets);
+
 }  // namespace
 
 std::size_t Plan::run_count() const {
@@ -271,14 +282,38 @@ std::size_t Plan::run_count() const {
 }
 
 Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets) {
-  config::Document base = config::load_file(scenario_file, "scenario file");
+  return plan_from(config::load_file(scenario_file, "scenario file"),
+                   {scenario_file.string(), scenario_file.stem().string(), config::folder_of(scenario_file), scenario_file, ""},
+                   cli_sets);
+}
+
+Plan make_plan_from_text(const std::string& text, const std::string& name, const std::filesystem::path& folder,
+                         const std::vector<std::string>& cli_sets) {
+  return plan_from(config::from_string(text, name), {name, std::filesystem::path(name).stem().string(), folder, {}, text},
+                   cli_sets);
+}
+
+Plan make_plan_from_document(const config::Document& document, const std::filesystem::path& folder,
+                             const std::vector<std::string>& cli_sets) {
+  config::Document copy = document;  // a deep copy: overrides must not write through to the caller's
+  copy.root.reset(YAML::Clone(document.root));
+  YAML::Emitter text;
+  text << document.root;
+  return plan_from(std::move(copy),
+                   {document.source, std::filesystem::path(document.source).stem().string(), folder, {}, text.c_str()},
+                   cli_sets);
+}
+
+namespace {
+
+Plan plan_from(config::Document base, const ScenarioSource& source, const std::vector<std::string>& cli_sets) {
   for (const auto& set : cli_sets) apply_scenario_override(base, set, "--set");
   const auto scenario = config::read_document<ScenarioParams>(base);
-  const std::string file = scenario_file.string();
+  const std::string& file = source.label;
 
   Plan plan;
-  plan.file = scenario_file;
-  plan.name = scenario.name.empty() ? scenario_file.stem().string() : scenario.name;
+  plan.file = source.file;
+  plan.name = scenario.name.empty() ? source.stem : scenario.name;
   plan.config_given = config::yaml_to_json(base.root);
   plan.config_used = config::to_json(scenario);
   for (const auto& k : scenario.sweep.keys) plan.sweep_keys.push_back(k.key);
@@ -290,6 +325,8 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
   }
 
   FileChecks checks;
+  const nlohmann::json scenario_input = source.file.empty() ? checks.hasher.text_entry("scenario", source.label, source.text)
+                                                            : checks.hasher.entry("scenario", source.file);
   const auto variants = sweep_variants(scenario.sweep);
   for (std::size_t v = 0; v < variants.size(); ++v) {
     Variant variant;
@@ -321,18 +358,20 @@ Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std
       run.corridor = e.corridor >= 0 ? e.corridor
                                      : run.params.corridors[i % run.params.corridors.size()];
       run.config_used = config::to_json(run.params);
-      find_run_files(run.params, doc, config::folder_of(scenario_file));
+      find_run_files(run.params, doc, source.folder);
       // A coverage run starts in its route's first corridor.
       if (run.params.coverage) run.corridor = check_route(run.params, doc, file, checks);
       run.config_used["run"] = {{"seed", run.seed}, {"corridor", run.corridor}, {"type", run.type}, {"id", run.id}};
       check_files(doc, run, file, checks);
-      run.inputs = inputs_of(run.params, scenario_file, checks);
+      run.inputs = inputs_of(run.params, scenario_input, checks);
       variant.runs.push_back(std::move(run));
     }
     plan.variants.push_back(std::move(variant));
   }
   return plan;
 }
+
+}  // namespace
 
 PlanOutline outline_of(const Plan& plan) {
   PlanOutline o{plan.name, plan.config_given, plan.config_used, plan.sweep_keys, {}};

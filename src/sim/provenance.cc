@@ -16,6 +16,10 @@ json InputHasher::entry(const std::string& role, const std::filesystem::path& fi
   return {{"role", role}, {"path", path}, {"sha256", it->second}};
 }
 
+json InputHasher::text_entry(const std::string& role, const std::string& name, const std::string& text) {
+  return {{"role", role}, {"path", name}, {"sha256", io::sha256_of_text(text)}};
+}
+
 namespace {
 
 // role -> (hash, path) of each entry; a role may hold several files (meshes).

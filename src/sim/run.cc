@@ -7,7 +7,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lavender/common/stopwatch.h"
-#include "lavender/sim/coverage.h"
 #include "lavender/sim/metrics.h"
 #include "lavender/sim/recorder.h"
 
@@ -33,34 +32,16 @@ geometry::Pose2 start_pose(const geometry::Polyline2& centerline, const StartPar
   return {xy.x(), xy.y(), geometry::wrap_angle(std::atan2(t.y(), t.x()) + heading)};
 }
 
-std::int64_t ticks_of(double seconds, const physics::PhysicsParams& physics) {
-  return static_cast<std::int64_t>(std::llround(seconds * physics.rate_hz));
-}
-
-// Checks that `stage` is the one due and makes `then` due next.
-void enter(RunState& run, Stage stage, Stage then) {
-  if (run.next != stage) {
-    throw std::logic_error(std::string("run stage ") + stage_name(stage) + " called while " + stage_name(run.next) +
+// Checks that `stage` is the one due (`next`) and makes `then` due next.
+void enter(Stage& next, Stage stage, Stage then) {
+  if (next != stage) {
+    throw std::logic_error(std::string("run stage ") + stage_name(stage) + " called while " + stage_name(next) +
                            " is due");
   }
-  run.next = then;
+  next = then;
 }
 
 }  // namespace
-
-RunResult named_result(const RunPlan& plan) {
-  RunResult r;
-  r.index = plan.index;
-  r.id = plan.id;
-  r.type = plan.type;
-  r.seed = plan.seed;
-  r.corridor = plan.corridor;
-  r.config_used = plan.config_used;
-  r.inputs = plan.inputs;
-  r.command = plan.command;
-  r.metrics.rmse_spacing_m = plan.params.loop.rmse_spacing_m;  // a run that fails before driving has it too
-  return r;
-}
 
 const char* stage_name(Stage stage) {
   switch (stage) {
@@ -75,177 +56,151 @@ const char* stage_name(Stage stage) {
   return "?";
 }
 
-control::CameraGeometry controller_camera(const render::Intrinsics& k, const Eigen::Isometry3d& base_from_camera,
-                                          int width, int height) {
-  // The controller reads frames resized to the perception size.
-  const double sx = static_cast<double>(width) / k.width;
-  const double sy = static_cast<double>(height) / k.height;
-  return {.fx = k.fx * sx, .fy = k.fy * sy, .cx = k.cx * sx, .cy = k.cy * sy, .base_from_camera = base_from_camera};
-}
-
-control::CameraGeometry controller_camera(const render::CameraParams& camera, int width, int height) {
-  return controller_camera(render::intrinsics(camera), render::base_from_camera(camera.mount), width, height);
-}
-
-RunState start_run(const World& world, const RunPlan& plan) {
+RunState start_run(std::shared_ptr<const World> world, const RunPlan& plan, std::unique_ptr<Driver> driver) {
   const auto wall0 = Clock::now();
   const ScenarioParams& p = plan.params;
-  const field::Corridor& corridor = world.field.corridors.at(static_cast<std::size_t>(plan.corridor));
-  const double row_length = corridor.centerline.length();
+  const World& w = *world;
+  const field::Corridor& corridor = w.field.corridors.at(static_cast<std::size_t>(plan.corridor));
   Rng rng(plan.seed);
   Rng start_rng = rng.stream("start");
 
-  RunState run{
-      .params = p,
-      .corridor = plan.corridor,
-      .row_length_m = row_length,
-      .ticks_per_frame = static_cast<std::int64_t>(std::llround(p.physics.rate_hz / p.loop.camera_rate_hz)),
-      // The oracle reads labels and the controller depth: nothing reads
-      // colour, so the renderer skips shading, shadows and the colour readback.
-      .outputs = p.perception.segmenter == "oracle" ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll,
-      .physics = std::make_unique<physics::PhysicsWorld>(
-          world.physics_scene ? world.physics_scene : physics::StaticScene::build(world.field), world.robot,
-          p.physics, p.robot),
-      .controller = control::RowFollower(p.controller, controller_camera(p.camera, p.perception.width, p.perception.height)),
-      .camera_rng = rng.stream("camera"),
-      .monitors = Monitors(p.monitors, row_length, ticks_of(p.monitors.time_limit_s, p.physics)),
-      .commands = LatencyQueue(ticks_of(p.loop.latency_s, p.physics)),
-      .odometry = WheelOdometry(world.robot.track_m * p.robot.wheel_separation_multiplier),
-      .mission = nullptr,  // below, once the run's state exists
-      .centerline = corridor.centerline,
-      .result = named_result(plan),
-      .wall_start = wall0,
-  };
+  RunState run;
+  run.world_ = std::move(world);
+  run.params_ = p;
+  run.corridor_ = plan.corridor;
+  run.ticks_per_frame_ = static_cast<std::int64_t>(std::llround(p.physics.rate_hz / p.loop.camera_rate_hz));
+  // The oracle reads labels and the controller depth: nothing reads
+  // colour, so the renderer skips shading, shadows and the colour readback.
+  run.outputs_ = p.perception.segmenter == "oracle" ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll;
+  run.physics_ = std::make_unique<physics::PhysicsWorld>(
+      w.physics_scene ? w.physics_scene : physics::StaticScene::build(w.field), w.robot, p.physics, p.robot);
+  run.course_ = make_course(w, plan, std::move(driver));
+  run.camera_rng_ = rng.stream("camera");
+  run.commands_ = LatencyQueue(ticks_of(p.loop.latency_s, p.physics));
+  run.odometry_ = WheelOdometry(w.robot.track_m * p.robot.wheel_separation_multiplier);
+  run.result_ = named_result(plan);
+  run.wall_start_ = wall0;
 
-  run.mission = start_mission(world, run);
   const geometry::Pose2 start = start_pose(corridor.centerline, p.start, start_rng);
-  run.physics->set_robot_pose(start);
+  run.physics_->set_robot_pose(start);
   // Let the robot settle on its wheels before the clock starts.
-  for (int k = 0; k < static_cast<int>(0.25 * p.physics.rate_hz); ++k) run.physics->step();
-  run.result.events.push_back(
+  for (int k = 0; k < static_cast<int>(0.25 * p.physics.rate_hz); ++k) run.physics_->step();
+  run.result_.events.push_back(
       {0.0, "start", {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}, {"corridor", plan.corridor}}});
-  run.result.timing.setup.start_s = seconds_since(wall0);
-  run.result.timing.setup_s = run.result.timing.setup.total();
+  run.result_.timing.setup.start_s = seconds_since(wall0);
+  run.result_.timing.setup_s = run.result_.timing.setup.total();
   return run;
 }
 
+void RunState::render_all_outputs() { outputs_ = render::RenderOutputs::kAll; }
+
 void sense(RunState& run, render::View& view) {
-  enter(run, Stage::kSense, Stage::kPerceive);
-  run.camera_tick = run.tick % run.ticks_per_frame == 0;
-  if (!run.camera_tick) return;
-  Stopwatch w(run.result.timing.render_s);
-  run.frame = view.render_from_base(run.physics->robot_state().world_from_base, run.params.camera,
-                                    run.params.lighting.at(run.t_s()), run.camera_rng.next_u64(), run.outputs);
+  enter(run.next_, Stage::kSense, Stage::kPerceive);
+  run.camera_tick_ = run.tick_ % run.ticks_per_frame_ == 0;
+  if (!run.camera_tick_) return;
+  Stopwatch w(run.result_.timing.render_s);
+  run.frame_ = view.render_from_base(run.robot().world_from_base, run.params_.camera,
+                                     run.params_.lighting.at(run.t_s()), run.camera_rng_.next_u64(), run.outputs_);
 }
 
 void perceive(RunState& run, perception::Segmenter& segmenter) {
-  enter(run, Stage::kPerceive, Stage::kDecide);
-  if (!run.camera_tick) return;
-  // Off the rows nothing reads a mask: the headland is driven on the map and
-  // the depth image. Segmenters keep no state between frames, so skipping
+  enter(run.next_, Stage::kPerceive, Stage::kDecide);
+  if (!run.camera_tick_) return;
+  // A driver that reads no mask this frame (a coverage run's headland
+  // driver) gets none. Segmenters keep no state between frames, so skipping
   // these changes no later mask.
-  if (mission_drives(run)) {
-    run.mask.release();
+  if (!run.course_->driver().reads_mask()) {
+    run.mask_.release();
     return;
   }
-  Stopwatch w(run.result.timing.segment_s);
-  const perception::Frame in{run.frame.rgb, run.frame.depth_m, run.frame.label, {}};
-  run.mask = resized_nearest(segmenter.segment(in), run.params.perception.width, run.params.perception.height);
+  Stopwatch w(run.result_.timing.segment_s);
+  const perception::Frame in{run.frame_.rgb, run.frame_.depth_m, run.frame_.label, {}};
+  run.mask_ = resized_nearest(segmenter.segment(in), run.params_.perception.width, run.params_.perception.height);
 }
 
 void decide(RunState& run) {
-  enter(run, Stage::kDecide, Stage::kActuate);
-  if (!run.camera_tick) return;
+  enter(run.next_, Stage::kDecide, Stage::kActuate);
+  if (!run.camera_tick_) return;
   {
-    Stopwatch w(run.result.timing.control_s);
-    run.decision = mission_drives(run)
-                       ? mission_decide(run)
-                       : run.controller.step(run.mask,
-                                             resized_nearest(run.frame.depth_m, run.params.perception.width,
-                                                             run.params.perception.height),
-                                             run.odometry.state().pose);
+    Stopwatch w(run.result_.timing.control_s);
+    const cv::Mat depth = resized_nearest(run.frame_.depth_m, run.params_.perception.width, run.params_.perception.height);
+    const DriverInput in{.t_s = run.t_s(),
+                         .frame = run.frame_,
+                         .mask = run.mask_,
+                         .depth_m = depth,
+                         .odometry = run.odometry_.state().pose,
+                         .robot = run.robot(),
+                         .in_force = run.in_force_};
+    run.decision_ = run.course_->driver().decide(in);
   }
-  ++run.result.timing.frames;
-  run.commands.push(run.tick, physics::DriveCommand{run.decision.command.v, run.decision.command.omega});
+  ++run.result_.timing.frames;
+  run.commands_.push(run.tick_, physics::DriveCommand{run.decision_.command.v, run.decision_.command.omega});
 }
 
 void actuate(RunState& run) {
-  enter(run, Stage::kActuate, Stage::kRecord);
-  if (const auto due = run.commands.take_due(run.tick)) {
-    run.in_force = *due;
-    run.physics->set_command(run.in_force);
+  enter(run.next_, Stage::kActuate, Stage::kRecord);
+  if (const auto due = run.commands_.take_due(run.tick_)) {
+    run.in_force_ = *due;
+    run.physics_->set_command(run.in_force_);
   }
   {
-    Stopwatch w(run.result.timing.physics_s);
-    run.physics->step();
+    Stopwatch w(run.result_.timing.physics_s);
+    run.physics_->step();
   }
-  run.odometry.update(run.physics->robot_state().wheels_measured, run.physics->dt_s());
-  ++run.result.timing.ticks;
-  ++run.tick;
+  run.odometry_.update(run.robot().wheels_measured, run.physics_->dt_s());
+  ++run.result_.timing.ticks;
+  ++run.tick_;
 }
 
 void record(RunState& run) {
-  enter(run, Stage::kRecord, Stage::kMonitor);
-  const physics::RobotState& state = run.physics->robot_state();
+  enter(run.next_, Stage::kRecord, Stage::kMonitor);
+  const physics::RobotState& state = run.robot();
   Sample s;
-  s.tick = run.tick;
+  s.tick = run.tick_;
   s.t_s = run.t_s();
   s.position = state.world_from_base.translation();
   s.orientation = Eigen::Quaterniond(state.world_from_base.rotation());
   s.pose = state.pose;
-  s.v_cmd = run.in_force.v_mps;
-  s.omega_cmd = run.in_force.omega_radps;
+  s.v_cmd = run.in_force_.v_mps;
+  s.omega_cmd = run.in_force_.omega_radps;
   s.v_meas = state.velocity_in_base.x();
   s.omega_meas = state.yaw_rate_radps;
-  const geometry::Projection where = locate(run.centerline, {state.pose.x, state.pose.y});
+  const geometry::Projection where = locate(run.course_->centerline(), {state.pose.x, state.pose.y});
   s.s_m = where.s;
   s.lateral_m = where.lateral;
-  if (run.decision.cluster) {
-    s.cluster_first = run.decision.cluster->first;
-    s.cluster_last = run.decision.cluster->last;
-    s.d_px = *run.decision.d_px;
+  if (run.decision_.cluster) {
+    s.cluster_first = run.decision_.cluster->first;
+    s.cluster_last = run.decision_.cluster->last;
+    s.d_px = *run.decision_.d_px;
   }
-  s.end_of_row = run.decision.end_of_row;
-  if (run.mission) {
-    // The leg s and lateral are measured along: on the headland, the next one.
-    s.leg = static_cast<int>(run.mission->leg) + (run.mission->phase == MissionPhase::kHeadland ? 1 : 0);
-    s.phase = run.mission->phase;
-  }
-  run.result.trajectory.push_back(s);
+  s.end_of_row = run.decision_.end_of_row;
+  run.course_->annotate(s);
+  run.result_.trajectory.push_back(s);
 
-  const physics::StepEvents& ev = run.physics->events();
-  if (ev.new_brushes > 0) run.result.events.push_back({s.t_s, "brush", {{"count", ev.new_brushes}, {"s_m", s.s_m}}});
+  const physics::StepEvents& ev = run.physics_->events();
+  if (ev.new_brushes > 0) run.result_.events.push_back({s.t_s, "brush", {{"count", ev.new_brushes}, {"s_m", s.s_m}}});
 }
 
 void monitor(RunState& run) {
-  enter(run, Stage::kMonitor, Stage::kSense);
-  const Sample& s = run.result.trajectory.back();
-  const physics::StepEvents& ev = run.physics->events();
-  const TickReading reading{.tick = run.tick,
+  enter(run.next_, Stage::kMonitor, Stage::kSense);
+  const Sample& s = run.result_.trajectory.back();
+  const physics::StepEvents& ev = run.physics_->events();
+  const TickReading reading{.tick = run.tick_,
                             .t_s = s.t_s,
                             .s_m = s.s_m,
                             .lateral_m = s.lateral_m,
-                            .finite = run.physics->robot_state().finite,
+                            .finite = run.robot().finite,
                             .collided = !ev.collisions.empty(),
-                            .decided = run.camera_tick,
-                            .end_of_row = run.decision.end_of_row,
-                            .row_seen = run.decision.row_seen()};
-  if (!run.mission) {
-    run.verdict = run.monitors.check(reading);
-  } else {
-    // Off the rows the row's monitors have nothing to watch.
-    const std::optional<Verdict> row = mission_drives(run) ? std::nullopt : run.monitors.check(reading);
-    run.verdict = mission_monitor(run, reading, row);
-  }
-  if (!run.verdict) return;
-  run.next = Stage::kEnded;
-  if (run.verdict->check == Check::kCollision) {
+                            .decided = run.camera_tick_,
+                            .end_of_row = run.decision_.end_of_row,
+                            .row_seen = run.decision_.row_seen()};
+  run.verdict_ = run.course_->judge(reading, run.robot(), run.result_);
+  if (!run.verdict_) return;
+  run.next_ = Stage::kEnded;
+  if (run.verdict_->check == Check::kCollision) {
     const auto& c = ev.collisions.front();
-    run.result.events.push_back({s.t_s, "collision", {{"kind", c.kind == field::InstanceKind::kLavender ? "lavender" : "weed"},
-                                                      {"index", c.index}, {"x", c.point.x()}, {"y", c.point.y()}}});
-  } else if (run.verdict->check == Check::kEndOfRow && !run.mission) {  // a mission logs its own
-    run.result.events.push_back(
-        {s.t_s, "end_of_row", {{"s_m", s.s_m}, {"distance_to_end_m", run.verdict->distance_to_end_m}}});
+    run.result_.events.push_back({s.t_s, "collision", {{"kind", c.kind == field::InstanceKind::kLavender ? "lavender" : "weed"},
+                                                       {"index", c.index}, {"x", c.point.x()}, {"y", c.point.y()}}});
   }
 }
 
@@ -260,25 +215,18 @@ bool step(RunState& run, render::View& view, perception::Segmenter& segmenter) {
 }
 
 RunResult finish(RunState&& run) {
-  if (!run.verdict) throw std::logic_error("finish: the run has not ended");
-  RunResult r = std::move(run.result);
-  r.outcome = run.verdict->outcome;
+  if (!run.verdict_) throw std::logic_error("finish: the run has not ended");
+  RunResult r = std::move(run.result_);
+  r.outcome = run.verdict_->outcome;
   r.success = r.outcome == Outcome::kSuccess;
   r.reason = outcome_name(r.outcome);
   r.sim_seconds = r.trajectory.empty() ? 0.0 : r.trajectory.back().t_s;
-  r.row_length_m = run.row_length_m;
-  if (run.mission) {
-    finish_mission(*run.mission, r, run.params.loop.rmse_spacing_m);
-  } else {
-    compute_rmse(r.trajectory, run.row_length_m, run.params.loop.rmse_spacing_m, r.metrics);
-    r.metrics.path_m = path_length_in_row(r.trajectory, run.row_length_m);
-  }
-  r.metrics.brushes = static_cast<int>(run.physics->total_brushes());
-  r.events.push_back({r.sim_seconds, "termination", {{"reason", r.reason}, {"detail", run.verdict->detail}}});
-  r.wall_seconds = seconds_since(run.wall_start);
+  run.course_->finish(r);
+  r.metrics.brushes = static_cast<int>(run.physics_->total_brushes());
+  r.events.push_back({r.sim_seconds, "termination", {{"reason", r.reason}, {"detail", run.verdict_->detail}}});
+  r.wall_seconds = seconds_since(run.wall_start_);
   return r;
 }
-
 namespace {
 
 // Calls `progress` about once per simulated second.
@@ -299,20 +247,21 @@ class ProgressEvery {
 
 }  // namespace
 
-RunResult simulate(const World& world, const RunPlan& plan, render::View& view,
-                   perception::Segmenter& segmenter, const ProgressFn& progress) {
-  RunState run = start_run(world, plan);
+RunResult simulate(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
+                   perception::Segmenter& segmenter, const ProgressFn& progress, std::unique_ptr<Driver> driver) {
+  RunState run = start_run(std::move(world), plan, std::move(driver));
   ProgressEvery report(progress);
   while (step(run, view, segmenter)) report(run);
   return finish(std::move(run));
 }
 
-RunResult simulate_recorded(const World& world, const RunPlan& plan, render::View& view,
-                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress) {
-  RunState run = start_run(world, plan);
-  for (auto& r : recorders) r->begin(world, run);
+RunResult simulate_recorded(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
+                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress,
+                            std::unique_ptr<Driver> driver) {
+  RunState run = start_run(std::move(world), plan, std::move(driver));
+  for (auto& r : recorders) r->begin(run);
   const auto after = [&](Stage stage) {
-    for (auto& r : recorders) r->after(stage, world, run);
+    for (auto& r : recorders) r->after(stage, run);
   };
   ProgressEvery report(progress);
   for (;;) {

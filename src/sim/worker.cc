@@ -137,8 +137,8 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
   Recorders recorders = make_recorders_ ? make_recorders_(plan, run_dir) : Recorders{};
   // Recorders open their files in begin(), into the run's folder.
   if (!recorders.empty()) fs::create_directories(run_dir);
-  Finished done{recorders.empty() ? simulate(*cached.world, plan, *view, seg, progress)
-                                  : simulate_recorded(*cached.world, plan, *view, seg, recorders, progress),
+  Finished done{recorders.empty() ? simulate(cached.world, plan, *view, seg, progress)
+                                  : simulate_recorded(cached.world, plan, *view, seg, recorders, progress),
                 {}};
   RunResult& r = done.result;
   setup.start_s = r.timing.setup.start_s;

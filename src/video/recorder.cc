@@ -89,45 +89,41 @@ class VideoRecorder final : public sim::RunRecorder {
     fs::remove(part_, ignored);
   }
 
-  void begin(const sim::World& world, sim::RunState& run) override {
+  void begin(sim::RunState& run) override {
     // The video shows colour even when the segmenter does not read it.
-    run.outputs = render::RenderOutputs::kAll;
-    const cv::Size mask(run.params.perception.width, run.params.perception.height);
+    run.render_all_outputs();
+    const cv::Size mask(run.params().perception.width, run.params().perception.height);
     const cv::Size decision = replay::decision_picture_size(mask);
     const FrameSize size = video_frame_size(mask.width, mask.height);
     size_ = {size.width, size.height};
-    std::vector<int> corridors{run.corridor};
-    double pad_x = 0.5;
-    if (run.mission) {  // the whole route, headlands included
-      corridors.clear();
-      for (const auto& leg : run.mission->route.legs) corridors.push_back(leg.corridor);
-      pad_x = world.field.headland_m;
-    }
-    top_ = std::make_unique<TopView>(world.field, corridors, pad_x, decision.height);
+    // A coverage run's whole route, headlands included.
+    const field::Field& field = run.world().field;
+    const double pad_x = run.params().coverage ? field.headland_m : 0.5;
+    top_ = std::make_unique<TopView>(field, run.course().corridors(), pad_x, decision.height);
     if (!writer_.open(part_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                      run.params.loop.camera_rate_hz, size_)) {
+                      run.params().loop.camera_rate_hz, size_)) {
       throw std::runtime_error(part_.string() + ": OpenCV's FFmpeg backend cannot write mp4v video");
     }
   }
 
-  void after(sim::Stage stage, const sim::World&, const sim::RunState& run) override {
-    if (stage == sim::Stage::kRecord && !run.result.trajectory.empty()) {
-      const sim::Sample& s = run.result.trajectory.back();
+  void after(sim::Stage stage, const sim::RunState& run) override {
+    if (stage == sim::Stage::kRecord && !run.result().trajectory.empty()) {
+      const sim::Sample& s = run.result().trajectory.back();
       const cv::Point p = top_->px({s.pose.x, s.pose.y});
       if (path_.empty() || path_.back() != p) path_.push_back(p);
       return;
     }
-    if (stage != sim::Stage::kDecide || !run.camera_tick) return;
+    if (stage != sim::Stage::kDecide || !run.camera_tick()) return;
     // Headland frames have no mask (nothing segments them): they are drawn
     // over an empty one of the perception size, so every frame has one size.
-    const cv::Size perception(run.params.perception.width, run.params.perception.height);
-    const cv::Mat mask = run.mask.empty() ? cv::Mat::zeros(perception, CV_8UC1) : run.mask;
+    const cv::Size perception(run.params().perception.width, run.params().perception.height);
+    const cv::Mat mask = run.mask().empty() ? cv::Mat::zeros(perception, CV_8UC1) : run.mask();
     cv::Mat rgb;
-    cv::resize(run.frame.rgb, rgb, perception, 0, 0, cv::INTER_AREA);
-    const cv::Mat decision = replay::draw_decision(rgb, mask, run.decision, run.params.controller);
+    cv::resize(run.frame().rgb, rgb, perception, 0, 0, cv::INTER_AREA);
+    const cv::Mat decision = replay::draw_decision(rgb, mask, run.decision(), run.params().controller);
     cv::Mat frame(size_, CV_8UC3, kColour.background);
     decision.copyTo(frame(cv::Rect(0, 0, decision.cols, decision.rows)));
-    const cv::Mat top = top_->draw(path_, run.physics->robot_state().pose);
+    const cv::Mat top = top_->draw(path_, run.robot().pose);
     top.copyTo(frame(cv::Rect(decision.cols, 0, top.cols, top.rows)));
     writer_.write(frame);
   }

@@ -62,44 +62,44 @@ void expect_same_run(const RunResult& a, const RunResult& b) {
 
 TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
   Fixture& f = fixture();
-  const RunResult whole = simulate(*f.world, f.plan, f.view, *f.segmenter);
+  const RunResult whole = simulate(f.world, f.plan, f.view, *f.segmenter);
   ASSERT_EQ(whole.outcome, Outcome::kTimeout);
   ASSERT_EQ(whole.trajectory.size(), 240u);
 
-  RunState run = start_run(*f.world, f.plan);
+  RunState run = start_run(f.world, f.plan);
   EXPECT_EQ(f.world->physics_scene.use_count(), 2);  // the world's scene, not one of its own
   int frames = 0, masks = 0, decisions = 0;
   while (!run.ended()) {
-    const std::int64_t tick = run.tick;
+    const std::int64_t tick = run.tick();
     sense(run, f.view);
-    if (run.camera_tick) {
+    if (run.camera_tick()) {
       // A video writer would take the frame here.
       EXPECT_EQ(tick % 16, 0);
-      EXPECT_EQ(run.frame.depth_m.cols, run.params.camera.width);
-      EXPECT_EQ(run.frame.label.rows, run.params.camera.height);
+      EXPECT_EQ(run.frame().depth_m.cols, run.params().camera.width);
+      EXPECT_EQ(run.frame().label.rows, run.params().camera.height);
       ++frames;
     }
     perceive(run, *f.segmenter);
-    if (run.camera_tick) {
-      EXPECT_EQ(run.mask.cols, run.params.perception.width);
-      EXPECT_EQ(run.mask.rows, run.params.perception.height);
+    if (run.camera_tick()) {
+      EXPECT_EQ(run.mask().cols, run.params().perception.width);
+      EXPECT_EQ(run.mask().rows, run.params().perception.height);
       ++masks;
     }
     decide(run);
-    if (run.camera_tick) {
-      EXPECT_EQ(run.decision.histogram.size(), static_cast<std::size_t>(run.params.perception.width));
+    if (run.camera_tick()) {
+      EXPECT_EQ(run.decision().histogram.size(), static_cast<std::size_t>(run.params().perception.width));
       ++decisions;
     }
     actuate(run);
-    EXPECT_EQ(run.tick, tick + 1);
+    EXPECT_EQ(run.tick(), tick + 1);
     record(run);
-    EXPECT_EQ(run.result.trajectory.back().tick, run.tick);
+    EXPECT_EQ(run.result().trajectory.back().tick, run.tick());
     monitor(run);
   }
   EXPECT_EQ(frames, 15);
   EXPECT_EQ(masks, 15);
   EXPECT_EQ(decisions, 15);
-  ASSERT_EQ(run.verdict->check, Check::kTimeLimit);
+  ASSERT_EQ(run.verdict()->check, Check::kTimeLimit);
   expect_same_run(finish(std::move(run)), whole);
 }
 
@@ -107,15 +107,15 @@ TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
 // video recorders do.
 class CountingRecorder final : public RunRecorder {
  public:
-  void begin(const World&, RunState& run) override {
+  void begin(RunState& run) override {
     ++begun;
-    run.outputs = render::RenderOutputs::kAll;
+    run.render_all_outputs();
   }
-  void after(Stage stage, const World&, const RunState& run) override {
-    EXPECT_EQ(stage, expected) << "tick " << run.tick;
+  void after(Stage stage, const RunState& run) override {
+    EXPECT_EQ(stage, expected) << "tick " << run.tick();
     expected = stage == Stage::kMonitor ? Stage::kSense : static_cast<Stage>(static_cast<int>(stage) + 1);
-    if (stage == Stage::kSense && run.camera_tick) {
-      EXPECT_FALSE(run.frame.rgb.empty());
+    if (stage == Stage::kSense && run.camera_tick()) {
+      EXPECT_FALSE(run.frame().rgb.empty());
       ++frames;
     }
   }
@@ -127,11 +127,11 @@ class CountingRecorder final : public RunRecorder {
 
 TEST(Stages, ARecordedRunIsThePlainRunWithColour) {
   Fixture& f = fixture();
-  const RunResult plain = simulate(*f.world, f.plan, f.view, *f.segmenter);
+  const RunResult plain = simulate(f.world, f.plan, f.view, *f.segmenter);
   Recorders recorders;
   recorders.push_back(std::make_unique<CountingRecorder>());
   const auto& counted = static_cast<const CountingRecorder&>(*recorders.front());
-  const RunResult recorded = simulate_recorded(*f.world, f.plan, f.view, *f.segmenter, recorders);
+  const RunResult recorded = simulate_recorded(f.world, f.plan, f.view, *f.segmenter, recorders);
   EXPECT_EQ(counted.begun, 1);
   EXPECT_EQ(counted.frames, 15);  // the oracle's run renders no colour unless a recorder asks
   EXPECT_EQ(counted.ended_with, 240u);
@@ -140,7 +140,7 @@ TEST(Stages, ARecordedRunIsThePlainRunWithColour) {
 
 TEST(Stages, AStageOutOfOrderThrows) {
   Fixture& f = fixture();
-  RunState run = start_run(*f.world, f.plan);
+  RunState run = start_run(f.world, f.plan);
   EXPECT_THROW(decide(run), std::logic_error);  // sense is due
   sense(run, f.view);
   EXPECT_THROW(sense(run, f.view), std::logic_error);
@@ -151,10 +151,10 @@ TEST(Stages, AStageOutOfOrderThrows) {
   record(run);
   EXPECT_THROW(finish(std::move(run)), std::logic_error);  // not ended
   monitor(run);
-  EXPECT_EQ(run.next, Stage::kSense);
+  EXPECT_EQ(run.next(), Stage::kSense);
   while (step(run, f.view, *f.segmenter)) {
   }
-  EXPECT_EQ(run.next, Stage::kEnded);
+  EXPECT_EQ(run.next(), Stage::kEnded);
   EXPECT_THROW(sense(run, f.view), std::logic_error);  // the run has ended
 }
 

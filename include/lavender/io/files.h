@@ -43,6 +43,8 @@ void create_output_folder(const std::filesystem::path& dir, const std::string& l
 // The SHA-256 of a file's content as 64 hex digits (what sha256sum prints).
 // Throws InputError as check_input_file does, or naming the read that failed.
 std::string sha256_of_file(const std::filesystem::path& file);
+// The same of text in memory.
+std::string sha256_of_text(std::string_view text);
 
 // Writes `content` to `file` atomically, creating parent folders. Throws
 // InputError naming the file and the reason when it cannot.

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "lavender/sim/run.h"
+#include "lavender/sim/run_plan.h"
 #include "lavender/sim/worker.h"
 
 namespace lavender::sim {

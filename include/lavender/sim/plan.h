@@ -8,8 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "lavender/config/document.h"
 #include "lavender/sim/outline.h"
-#include "lavender/sim/run.h"
+#include "lavender/sim/run_plan.h"
 
 namespace lavender::sim {
 
@@ -23,7 +24,7 @@ struct Variant {
 
 struct Plan {
   std::string name;                  // results/<name>/
-  std::filesystem::path file;        // the scenario file
+  std::filesystem::path file;        // the scenario file; empty when planned from text
   nlohmann::json config_given;       // the file as written, with the command line's --set applied
   nlohmann::json config_used;        // the scenario's settings with defaults filled in (before per-run changes)
   std::vector<std::string> sweep_keys;
@@ -37,6 +38,15 @@ struct Plan {
 // URDF that physics::load_urdf refuses (each distinct URDF is loaded once:
 // its values, meshes and wheels). The nn weights are the caller's to load.
 Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets);
+// The same from scenario text: `name` stands for the file in messages and
+// in the inputs (hashed from the text), its stem is the plan's name when
+// the scenario has none; relative paths in it (world.file, robot.urdf,
+// perception.model) start from `folder` and then the search path.
+Plan make_plan_from_text(const std::string& text, const std::string& name, const std::filesystem::path& folder,
+                         const std::vector<std::string>& cli_sets = {});
+// The same from a parsed document (config/document.h), named by its source.
+Plan make_plan_from_document(const config::Document& document, const std::filesystem::path& folder,
+                             const std::vector<std::string>& cli_sets = {});
 
 // What the reports need of the plan (outline.h).
 PlanOutline outline_of(const Plan& plan);

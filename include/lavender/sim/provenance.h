@@ -19,6 +19,9 @@ class InputHasher {
  public:
   // {"role": role, "path": absolute path, "sha256": hex}
   nlohmann::json entry(const std::string& role, const std::filesystem::path& file);
+  // {"role": role, "path": name, "sha256": hex of text}: an input given as
+  // text, not a file (a scenario planned from a string).
+  nlohmann::json text_entry(const std::string& role, const std::string& name, const std::string& text);
 
  private:
   std::map<std::string, std::string> sha256_by_path_;

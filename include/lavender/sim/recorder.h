@@ -4,8 +4,9 @@
 // encoder; the program hands the Worker a factory (RecorderFactory) that
 // makes the recorders a run's settings ask for.
 //
-// A recorder reads RunState, never changes it, except that it may ask for
-// more render outputs in begin() (a recorder that writes colour when the
+// A recorder reads RunState's const view, never changes the run, except
+// that it may ask for more render outputs in begin()
+// (RunState::render_all_outputs: a recorder that writes colour when the
 // oracle segmenter would skip it): depth and labels are the same bytes
 // either way (render/view.h), so the run is unchanged.
 #pragma once
@@ -22,10 +23,10 @@ namespace lavender::sim {
 class RunRecorder {
  public:
   virtual ~RunRecorder() = default;
-  // After start_run, before the first stage. May set run.outputs to kAll.
-  virtual void begin(const World& world, RunState& run) = 0;
+  // After start_run, before the first stage. May call run.render_all_outputs().
+  virtual void begin(RunState& run) = 0;
   // After each stage; `stage` is the one just run.
-  virtual void after(Stage stage, const World& world, const RunState& run) = 0;
+  virtual void after(Stage stage, const RunState& run) = 0;
   // The run has ended and its result is made: close the file and give it
   // its final name. A recorder destroyed without end() leaves no final file.
   virtual void end(const RunResult& result) = 0;
@@ -39,7 +40,8 @@ using RecorderFactory = std::function<Recorders(const RunPlan& plan, const std::
 
 // simulate() with every stage followed by the recorders' after(): the same
 // run, the same result.
-RunResult simulate_recorded(const World& world, const RunPlan& plan, render::View& view,
-                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress = {});
+RunResult simulate_recorded(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
+                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress = {},
+                            std::unique_ptr<Driver> driver = nullptr);
 
 }  // namespace lavender::sim

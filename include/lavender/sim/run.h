@@ -3,28 +3,27 @@
 // plain call on the run's state (docs/architecture.md):
 //
 //   sense     render RGB-D + labels from the robot's camera      (camera ticks)
-//   perceive  segment the frame into a crop mask                 (camera ticks
-//             in the rows)
-//   decide    the controller's decision; its command is queued   (camera ticks)
-//             for the latency (latency_queue.h)
+//   perceive  segment the frame into a crop mask, when the       (camera ticks)
+//             driver in charge reads one
+//   decide    the driver's decision (driver.h); its command is   (camera ticks)
+//             queued for the latency (latency_queue.h)
 //   actuate   the command due now in force, one physics step
 //   record    the tick's sample and brush events
-//   monitor   the monitors (monitors.h): they may end the run
+//   monitor   the run's course judges (course.h): it may end the run
 //
 // On the other ticks the three camera stages do nothing.
 //
 // start_run() makes the state, step() runs one tick's stages and finish()
 // makes the result with its metrics; simulate() is those three. A caller
-// that needs to look between stages (a bag recorder, a video writer, a
-// mission that drives several rows) calls the stages itself, all six, in
-// that order, every tick, and reads RunState in between: the frame after
-// sense, the mask after perceive, the decision after decide, the sample
-// after record, the verdict after monitor. A stage out of order throws
-// std::logic_error.
+// that needs to look between stages (a bag recorder, a video writer) calls
+// the stages itself, all six, in that order, every tick, and reads the
+// state's const view in between: the frame after sense, the mask after
+// perceive, the decision after decide, the sample after record, the verdict
+// after monitor. A stage out of order throws std::logic_error.
 //
-// A run is a function of (world, run plan): no clock, no global state. The
-// wall-clock timings it reports are measurements only and feed nothing back.
-// The world must outlive the state (the physics holds its robot model).
+// A run is a function of (world, run plan, driver): no clock, no global
+// state. The wall-clock timings it reports are measurements only and feed
+// nothing back.
 #pragma once
 
 #include <chrono>
@@ -32,100 +31,36 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <string>
-#include <utility>
-#include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "lavender/common/rng.h"
-#include "lavender/control/row_follower.h"
-#include "lavender/geometry/polyline.h"
 #include "lavender/perception/segmenter.h"
 #include "lavender/physics/world.h"
 #include "lavender/render/view.h"
+#include "lavender/sim/course.h"
+#include "lavender/sim/driver.h"
 #include "lavender/sim/latency_queue.h"
 #include "lavender/sim/monitors.h"
 #include "lavender/sim/odometry.h"
 #include "lavender/sim/result.h"
-#include "lavender/sim/scenario.h"
+#include "lavender/sim/run_plan.h"
 #include "lavender/sim/world.h"
 
 namespace lavender::sim {
 
-// One run of a scenario, fully specified.
-struct RunPlan {
-  int index = 0;
-  std::string id;                   // run folder name
-  std::string type;                 // the table's test type
-  std::uint64_t seed = 0;
-  int corridor = 0;
-  ScenarioParams params;            // this run's settings, its `set` applied
-  nlohmann::json config_used;       // params as JSON, defaults filled in
-  nlohmann::json inputs;            // the files it reads, hashed (provenance.h)
-  nlohmann::json command;           // the command line that planned it, or null
-};
-
-// A result that names its run (index, id, type, seed, corridor, configuration)
-// before anything has run: outcome kError until the run says otherwise.
-RunResult named_result(const RunPlan& plan);
-
 enum class Stage { kSense, kPerceive, kDecide, kActuate, kRecord, kMonitor, kEnded };
 const char* stage_name(Stage stage);  // "sense", "perceive", ...
 
-struct Mission;  // coverage.h
+class RunState;
 
-// Everything one run owns and changes. Made by start_run(), changed only by
-// the stages; callers read it between them. A coverage run's mission
-// (coverage.h) renews row_length_m, the controller, the monitors and the
-// centerline at each hand-over to the next corridor.
-struct RunState {
-  // Fixed when the run starts.
-  ScenarioParams params;                 // the plan's
-  int corridor = 0;                      // index into the field's corridors (a coverage run's first)
-  double row_length_m = 0;               // of that corridor's centerline (a coverage run's: of the current leg's)
-  std::int64_t ticks_per_frame = 1;      // physics ticks per camera frame
-  render::RenderOutputs outputs = render::RenderOutputs::kAll;  // what the segmenter and controller read
-
-  // The run's own objects.
-  std::unique_ptr<physics::PhysicsWorld> physics;  // on the world's static scene
-  control::RowFollower controller;       // by controller.mode
-  Rng camera_rng;                        // a draw a frame: the frame's sensor-noise seed
-  Monitors monitors;
-  LatencyQueue commands;                 // decided, not yet in force
-  WheelOdometry odometry;                // from the measured wheel speeds, updated by actuate
-  std::shared_ptr<Mission> mission;      // a coverage run's route and phase (coverage.h); null for one row
-
-  // Where the run is.
-  geometry::Polyline2 centerline;        // what s and lateral are measured along: the corridor's (a coverage run's current leg's)
-  std::int64_t tick = 0;                 // physics steps run since the start: actuate adds one
-  Stage next = Stage::kSense;            // the stage due
-  bool camera_tick = false;              // this tick takes a frame (set by sense)
-  render::RgbdFrame frame{};             // the latest frame (sense)
-  cv::Mat mask{};                        // its crop mask at perception size (perceive); empty where a mission drives
-  control::Decision decision{};          // the latest decision, held between frames (decide)
-  physics::DriveCommand in_force{};      // the command the wheels follow (actuate)
-  std::optional<Verdict> verdict{};      // how the run ended, once it has (monitor)
-  RunResult result;                      // named; the samples, events and timings so far
-  std::chrono::steady_clock::time_point wall_start;  // for result.wall_seconds
-
-  double t_s() const { return static_cast<double>(tick) * physics->dt_s(); }  // simulated time
-  bool ended() const { return verdict.has_value(); }
-};
-
-// The camera's calibration at the controller's image size (the perception
-// size), for the robust follower.
-control::CameraGeometry controller_camera(const render::CameraParams& camera, int width, int height);
-// The same from intrinsics at the recorded size and the camera's pose in
-// the base frame (a bag's camera_info and tf: lavender replay).
-control::CameraGeometry controller_camera(const render::Intrinsics& k, const Eigen::Isometry3d& base_from_camera,
-                                          int width, int height);
-
-// Builds the run's physics on the world's static scene, puts the robot at its
-// start pose (plan.params.start, drawn from the run seed) and lets it settle
-// on its wheels; the clock starts after that, at tick 0. Throws InputError,
+// Makes the run's physics on the world's static scene, puts the robot at
+// its start pose (plan.params.start, drawn from the run seed) and lets it
+// settle on its wheels; the clock starts after that, at tick 0. `driver`
+// decides in the rows (null: the row follower of controller.mode; a
+// coverage run's turns keep the headland driver). Throws InputError,
 // std::out_of_range for a corridor the field does not have.
-RunState start_run(const World& world, const RunPlan& plan);
+RunState start_run(std::shared_ptr<const World> world, const RunPlan& plan, std::unique_ptr<Driver> driver = nullptr);
 
 // The stages, in order (see the top of this file).
 void sense(RunState& run, render::View& view);
@@ -142,11 +77,82 @@ bool step(RunState& run, render::View& view, perception::Segmenter& segmenter);
 // Throws std::logic_error when the run has not ended.
 RunResult finish(RunState&& run);
 
+// Everything one run owns and changes. Only the stages change it; between
+// them a caller reads it through the accessors below. It holds its world,
+// so nothing the run refers to can go away under it.
+class RunState {
+ public:
+  RunState(RunState&&) = default;
+  RunState& operator=(RunState&&) = default;
+
+  const World& world() const { return *world_; }
+  const ScenarioParams& params() const { return params_; }
+  int corridor() const { return corridor_; }                // the field's corridor it starts in
+  const Course& course() const { return *course_; }
+  render::RenderOutputs outputs() const { return outputs_; } // what the renderer produces each frame
+
+  std::int64_t tick() const { return tick_; }                // physics steps since the start
+  double t_s() const { return static_cast<double>(tick_) * physics_->dt_s(); }  // simulated time
+  Stage next() const { return next_; }                       // the stage due
+  bool camera_tick() const { return camera_tick_; }          // this tick takes a frame (after sense)
+  const render::RgbdFrame& frame() const { return frame_; }  // the latest frame (sense)
+  const cv::Mat& mask() const { return mask_; }              // its mask at perception size (perceive); empty when not read
+  const control::Decision& decision() const { return decision_; }  // the latest, held between frames (decide)
+  const physics::DriveCommand& in_force() const { return in_force_; }  // what the wheels follow (actuate)
+  const physics::RobotState& robot() const { return physics_->robot_state(); }
+  const physics::StepEvents& step_events() const { return physics_->events(); }  // of the last physics step
+  const Odometry& odometry() const { return odometry_.state(); }
+  const RunResult& result() const { return result_; }        // named; the samples, events and timings so far
+  const std::optional<Verdict>& verdict() const { return verdict_; }  // how the run ended, once it has (monitor)
+  bool ended() const { return verdict_.has_value(); }
+
+  // Asks the renderer for every output (colour too): for a recorder, before
+  // the first stage (recorder.h). Depth and labels are the same bytes
+  // either way (render/view.h), so the run is unchanged.
+  void render_all_outputs();
+
+ private:
+  RunState() = default;
+  friend RunState start_run(std::shared_ptr<const World>, const RunPlan&, std::unique_ptr<Driver>);
+  friend void sense(RunState&, render::View&);
+  friend void perceive(RunState&, perception::Segmenter&);
+  friend void decide(RunState&);
+  friend void actuate(RunState&);
+  friend void record(RunState&);
+  friend void monitor(RunState&);
+  friend RunResult finish(RunState&&);
+
+  // Declared first, destroyed last: the physics and the course refer to it.
+  std::shared_ptr<const World> world_;
+  ScenarioParams params_;
+  int corridor_ = 0;
+  std::int64_t ticks_per_frame_ = 1;
+  render::RenderOutputs outputs_ = render::RenderOutputs::kAll;
+
+  std::unique_ptr<physics::PhysicsWorld> physics_;  // on the world's static scene
+  std::unique_ptr<Course> course_;                  // the corridor or the route; holds the drivers
+  Rng camera_rng_{0};                               // a draw a frame: the frame's sensor-noise seed
+  LatencyQueue commands_{0};                        // decided, not yet in force
+  WheelOdometry odometry_;                          // from the measured wheel speeds, updated by actuate
+
+  std::int64_t tick_ = 0;
+  Stage next_ = Stage::kSense;
+  bool camera_tick_ = false;
+  render::RgbdFrame frame_{};
+  cv::Mat mask_{};
+  control::Decision decision_{};
+  physics::DriveCommand in_force_{};
+  std::optional<Verdict> verdict_{};
+  RunResult result_;
+  std::chrono::steady_clock::time_point wall_start_;  // for result.wall_seconds
+};
+
 // Called about once per simulated second with the simulated time so far.
 using ProgressFn = std::function<void(double sim_seconds)>;
 
 // A whole run: start_run, step until it ends, finish.
-RunResult simulate(const World& world, const RunPlan& plan, render::View& view,
-                   perception::Segmenter& segmenter, const ProgressFn& progress = {});
+RunResult simulate(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
+                   perception::Segmenter& segmenter, const ProgressFn& progress = {},
+                   std::unique_ptr<Driver> driver = nullptr);
 
 }  // namespace lavender::sim
