@@ -15,6 +15,7 @@
 #include "../src/render/projection.h"
 #include "../src/render/readback.h"
 #include "lavender/field/generator.h"
+#include "lavender/render/field_view.h"
 #include "lavender/render/renderer.h"
 
 namespace {
@@ -25,8 +26,8 @@ struct World {
   field::Field field;
   mesh::ModelMeshes meshes;
   std::unique_ptr<render::Context> context;
-  std::unique_ptr<render::Scene> scene;
-  std::unique_ptr<render::View> view;
+  std::unique_ptr<render::FieldView> field_view;
+  render::View* view = nullptr;
   const field::Corridor* corridor = nullptr;
 };
 
@@ -38,8 +39,8 @@ World& world() {
     w.field = field::generate_field(spec, 1, root / "assets");
     w.meshes = render::load_model_meshes(w.field);
     w.context = std::make_unique<render::Context>();
-    w.scene = std::make_unique<render::Scene>(*w.context, w.field, w.meshes);
-    w.view = std::make_unique<render::View>(*w.scene);
+    w.field_view = std::make_unique<render::FieldView>(*w.context, w.field, w.meshes);
+    w.view = &w.field_view->view();
     w.corridor = &w.field.corridors[w.field.corridors.size() / 2];
     return w;
   }();

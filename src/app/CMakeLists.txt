@@ -1,4 +1,4 @@
-add_executable(lavender main.cc args.cc output.cc segmenters.cc cmd_replay.cc cmd_field.cc)
+add_executable(lavender main.cc args.cc output.cc cmd_replay.cc cmd_field.cc)
 target_link_libraries(lavender PRIVATE lavender_control lavender_perception lavender_replay lavender_io lavender_field)
 target_compile_definitions(lavender PRIVATE LAVENDER_VERSION="${PROJECT_VERSION}")
 # The network's commands; lavender_nn brings libtorch.

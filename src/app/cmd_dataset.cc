@@ -24,6 +24,7 @@
 #include "lavender/nn/dataset.h"
 #include "lavender/perception/labels.h"
 #include "lavender/render/noise.h"
+#include "lavender/render/field_view.h"
 #include "lavender/render/renderer.h"
 
 namespace lavender::app {
@@ -234,8 +235,8 @@ int cmd_dataset(const Argv& argv) {
       spec = field::load_world(world, fallback);
     }
     const field::Field f = field::generate_field(spec, field_seed, field::assets_folder_for(world));
-    const render::Scene scene(context, f, render::load_model_meshes(f));
-    render::View view(scene);
+    render::FieldView field_view(context, f, render::load_model_meshes(f));
+    render::View& view = field_view.view();
     for (int i = first; i < std::min(frames, first + per_field); ++i) {
       Rng rng = root.stream("frame " + std::to_string(i));
       const std::string& kind = lightings[rng.uniform_int(0, static_cast<int>(lightings.size()) - 1)];

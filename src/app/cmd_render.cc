@@ -19,6 +19,7 @@
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/perception/labels.h"
+#include "lavender/render/field_view.h"
 #include "lavender/render/renderer.h"
 
 namespace lavender::app {
@@ -149,8 +150,8 @@ int cmd_render(const Argv& argv) {
   const io::OutputFolder folder(dir, output_rule(*args, "--out " + dir.string()));
   const auto t1 = std::chrono::steady_clock::now();
   render::Context context(device);
-  const render::Scene scene(context, f, meshes, cfg.render);
-  render::View view(scene);
+  render::FieldView field_view(context, f, meshes, cfg.render);
+  render::View& view = field_view.view();
   const auto t2 = std::chrono::steady_clock::now();
   const Eigen::Isometry3d base = render::base_pose_on_terrain(f.terrain, pose);
   const render::Lighting lighting = cfg.lighting.at(time_s);

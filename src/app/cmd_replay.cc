@@ -22,7 +22,7 @@
 #include "lavender/replay/overlay.h"
 #include "lavender/replay/recording.h"
 #include "lavender/sim/controller_camera.h"
-#include "segmenters.h"
+#include "lavender/nn/segmenters.h"
 
 namespace lavender::app {
 namespace {
@@ -217,7 +217,7 @@ int cmd_replay(const Argv& argv) {
                  "headland); the row follower starts anew after each such stretch\n";
   }
 
-  auto segmenter = make_segmenter(cfg.perception);
+  auto segmenter = nn::make_segmenter(cfg.perception);
   const control::CameraGeometry camera = replay_camera(cfg, doc, frames, input, w, h);
   std::optional<control::RowFollower> controller;
   geometry::Pose2 moved;  // as commanded: what the robust follower takes for odometry without a recorded one

@@ -24,7 +24,7 @@
 #include "lavender/sim/sweep_report.h"
 #include "output.h"
 #include "recorders.h"
-#include "segmenters.h"
+#include "lavender/nn/segmenters.h"
 
 namespace lavender::app {
 namespace {
@@ -130,13 +130,14 @@ int cmd_run(const Argv& argv) {
   options.resume = args->flag("--resume");
   options.progress_bar = ::isatty(STDERR_FILENO) != 0;
   options.make_recorders = make_recorders;
+  options.loaded = plan.loaded;
   options.on_start = [&](std::size_t item) {
     VariantProgress& v = variants[variant_of[item]];
     if (!v.started) v.started = Clock::now();
   };
   // The workers start and build the segmenters (loading weights) here: bad
   // weights stop the command before any run, with nothing written.
-  sim::Batch batch(items, options, make_segmenter);
+  sim::Batch batch(items, options, nn::make_segmenter);
   const io::OutputFolder folder(out, rule);
   // What an earlier plan left and this one does not write goes: the folder
   // ends as a fresh run of this plan would leave it.

@@ -1,5 +1,5 @@
 // The recorders a run's settings ask for (loop.record_bag, loop.record_video):
-// the one place that knows the recorder libraries, as segmenters.h is for
+// the one place that knows the recorder libraries, as nn/segmenters.h is for
 // segmenters, so that the loop links neither ROS nor a video encoder.
 #pragma once
 

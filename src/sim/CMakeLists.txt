@@ -9,7 +9,7 @@ lavender_module(sim_results
   DEPS lavender_field lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
   PRIVATE_DEPS lavender_io opencv_imgproc)
 lavender_module(sim
-  SOURCES scenario.cc run_plan.cc world.cc monitors.cc latency_queue.cc odometry.cc controller_camera.cc driver.cc course.cc run.cc coverage.cc plan.cc worker.cc channel.cc worker_process.cc batch.cc
+  SOURCES scenario.cc run_plan.cc world.cc monitors.cc latency_queue.cc odometry.cc controller_camera.cc driver.cc course.cc run.cc coverage.cc open_run.cc plan.cc worker.cc channel.cc worker_process.cc batch.cc
   DEPS lavender_sim_results lavender_field lavender_mesh lavender_render lavender_physics lavender_control lavender_mission lavender_perception
        lavender_config lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
   PRIVATE_DEPS lavender_io opencv_imgproc)

@@ -219,7 +219,7 @@ struct Batch::Impl {
       for (const WorkerProcess& w : workers) ::close(w.fd);
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (::getppid() != parent) ::_exit(0);
-      worker_main(fds[1], items, plans, make_segmenter, options.fields_per_worker, options.make_recorders);
+      worker_main(fds[1], items, plans, make_segmenter, options.fields_per_worker, options.make_recorders, options.loaded);
     }
     ::close(fds[1]);
     WorkerProcess w;

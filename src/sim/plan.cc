@@ -15,6 +15,7 @@
 #include "lavender/field/models.h"
 #include "lavender/physics/urdf_model.h"
 #include "lavender/sim/provenance.h"
+#include "lavender/sim/world.h"
 
 namespace lavender::sim {
 namespace {
@@ -141,6 +142,7 @@ struct FileChecks {
   std::map<std::string, field::Field> layouts; // by world file and overrides
   std::map<std::string, std::vector<std::filesystem::path>> plant_files;  // by assets folder: catalogue, meshes
   InputHasher hasher;
+  std::shared_ptr<LoadedInputs> loaded = std::make_shared<LoadedInputs>();  // kept for the runs
 };
 
 // Where each of world.set's overrides was written: a --set, a sweep, a run
@@ -158,13 +160,13 @@ std::vector<std::string> world_set_origins(const config::Document& doc, std::siz
 // The world's layout (its geometry: the same for every seed), loaded once
 // for each world file and overrides.
 const field::Field& layout_of(const ScenarioParams& p, const config::Document& doc, FileChecks& checks) {
-  std::string key = p.world.file + "|";
-  for (const auto& o : p.world.set) key += o + ";";
+  const std::string key = world_spec_key(p.world);
   auto it = checks.layouts.find(key);
   if (it == checks.layouts.end()) {
     const field::WorldSpec spec =
         field::load_world(p.world.file, p.world.set, world_set_origins(doc, p.world.set.size()));
     it = checks.layouts.emplace(key, field::generate_layout(spec)).first;
+    checks.loaded->world_specs.emplace(key, spec);
   }
   return it->second;
 }
@@ -197,8 +199,8 @@ int check_route(const ScenarioParams& p, const config::Document& doc, const std:
 // The URDF parsed into the robot model (values and meshes checked there), so a
 // bad robot stops the plan instead of failing every run.
 // `origin` names where the key was set: the file, `--set`, or a run's set list.
-void check_robot(const ScenarioParams& p, const std::string& origin,
-                 std::map<std::string, std::vector<std::filesystem::path>>& urdfs) {
+void check_robot(const ScenarioParams& p, const std::string& origin, FileChecks& checks) {
+  auto& urdfs = checks.urdfs;
   if (urdfs.count(p.robot.urdf) != 0) return;
   physics::RobotModel robot;
   try {
@@ -216,6 +218,7 @@ void check_robot(const ScenarioParams& p, const std::string& origin,
     }
   }
   urdfs[p.robot.urdf].assign(meshes.begin(), meshes.end());
+  checks.loaded->robots.emplace(p.robot.urdf, std::move(robot));
 }
 
 // The plant catalogue a world's fields are made from, and its mesh files.
@@ -259,7 +262,7 @@ void check_segmenter(const ScenarioParams& p, const std::string& origin) {
 void check_files(const config::Document& doc, const RunPlan& run, const std::string& file, FileChecks& checks) {
   check_segmenter(run.params, doc.origin_of("perception.segmenter"));
   check_world(run.params, doc, run, file, checks);
-  check_robot(run.params, doc.origin_of("robot.urdf"), checks.urdfs);
+  check_robot(run.params, doc.origin_of("robot.urdf"), checks);
 }
 
 // Where a scenario came from.
@@ -368,6 +371,7 @@ Plan plan_from(config::Document base, const ScenarioSource& source, const std::v
     }
     plan.variants.push_back(std::move(variant));
   }
+  plan.loaded = std::move(checks.loaded);
   return plan;
 }
 

@@ -249,16 +249,12 @@ class ProgressEvery {
 
 RunResult simulate(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
                    perception::Segmenter& segmenter, const ProgressFn& progress, std::unique_ptr<Driver> driver) {
-  RunState run = start_run(std::move(world), plan, std::move(driver));
-  ProgressEvery report(progress);
-  while (step(run, view, segmenter)) report(run);
-  return finish(std::move(run));
+  Recorders none;
+  return drive_to_end(start_run(std::move(world), plan, std::move(driver)), view, segmenter, none, progress);
 }
 
-RunResult simulate_recorded(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
-                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress,
-                            std::unique_ptr<Driver> driver) {
-  RunState run = start_run(std::move(world), plan, std::move(driver));
+RunResult drive_to_end(RunState&& run, render::View& view, perception::Segmenter& segmenter, Recorders& recorders,
+                       const ProgressFn& progress) {
   for (auto& r : recorders) r->begin(run);
   const auto after = [&](Stage stage) {
     for (auto& r : recorders) r->after(stage, run);
@@ -283,6 +279,12 @@ RunResult simulate_recorded(std::shared_ptr<const World> world, const RunPlan& p
   RunResult result = finish(std::move(run));
   for (auto& r : recorders) r->end(result);
   return result;
+}
+
+RunResult simulate_recorded(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
+                            perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress,
+                            std::unique_ptr<Driver> driver) {
+  return drive_to_end(start_run(std::move(world), plan, std::move(driver)), view, segmenter, recorders, progress);
 }
 
 }  // namespace lavender::sim

@@ -49,7 +49,7 @@ void run_item(Worker& worker, const BatchItem& item, int fd) {
 
 void worker_main(int fd, const std::vector<BatchItem>& items, const std::vector<const RunPlan*>& prepare,
                  const SegmenterFactory& make_segmenter, std::size_t fields,
-                 const RecorderFactory& make_recorders) {
+                 const RecorderFactory& make_recorders, std::shared_ptr<const LoadedInputs> loaded) {
   // Frames, masks and histograms are allocated and freed every frame; with
   // glibc's defaults the larger ones are mapped and unmapped each time and
   // their pages faulted in again. Keep them on the heap and the heap whole.
@@ -57,7 +57,7 @@ void worker_main(int fd, const std::vector<BatchItem>& items, const std::vector<
   ::mallopt(M_TRIM_THRESHOLD, 1 << 30);  // the network's settings (nn/model.h)
   // The process ends with _exit, never leaving this scope: tearing down GL
   // and torch state at exit buys nothing.
-  Worker worker(make_segmenter, fields, make_recorders);
+  Worker worker(make_segmenter, fields, make_recorders, std::move(loaded));
   try {
     worker.prepare(prepare);
   } catch (const std::exception& e) {

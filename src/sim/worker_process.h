@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "lavender/sim/batch.h"
@@ -13,6 +14,6 @@ namespace lavender::sim {
 
 [[noreturn]] void worker_main(int fd, const std::vector<BatchItem>& items, const std::vector<const RunPlan*>& prepare,
                               const SegmenterFactory& make_segmenter, std::size_t fields,
-                              const RecorderFactory& make_recorders);
+                              const RecorderFactory& make_recorders, std::shared_ptr<const LoadedInputs> loaded);
 
 }  // namespace lavender::sim

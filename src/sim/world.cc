@@ -8,8 +8,17 @@
 namespace lavender::sim {
 
 field::Field make_field(const WorldRef& world, std::uint64_t run_seed) {
-  const field::WorldSpec spec = field::load_world(world.file, world.set);
+  return make_field(field::load_world(world.file, world.set), world, run_seed);
+}
+
+field::Field make_field(const field::WorldSpec& spec, const WorldRef& world, std::uint64_t run_seed) {
   return field::generate_field(spec, world.seed_per_run ? run_seed : world.seed, field::assets_folder_for(world.file));
+}
+
+std::string world_spec_key(const WorldRef& world) {
+  std::string key = world.file + "|";
+  for (const auto& o : world.set) key += o + ";";
+  return key;
 }
 
 std::shared_ptr<const World> load_world(const WorldRef& world, const physics::RobotParams& robot,

@@ -14,3 +14,4 @@ lavender_test(worker_test SOURCES worker_test.cc DEPS lavender_sim lavender_test
 lavender_test(shard_test SOURCES shard_test.cc DEPS lavender_sim_results lavender_testing GTest::gmock)
 lavender_test(odometry_test SOURCES odometry_test.cc DEPS lavender_sim)
 lavender_test(coverage_test SOURCES coverage_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
+lavender_test(open_run_test SOURCES open_run_test.cc DEPS lavender_sim lavender_testing)

@@ -181,5 +181,34 @@ TEST(ShippedScenarios, EveryOneLoadsAndPlans) {
   EXPECT_GE(scenarios, 5);
 }
 
+// A scenario given as text plans as its file does; its name stands for the
+// file in messages and in the inputs, its relative paths start from the
+// folder given.
+TEST_F(PlanTest, TextPlansAsItsFileDoesAndIsNamedInMessages) {
+  const std::string text = "runs: {count: 2}\nworld: {file: paper_sim.yaml}\n";
+  std::ofstream(dir / "s.yaml") << text;
+  const Plan from_text = make_plan_from_text(text, "inline.yaml", kRoot + "/worlds");
+  EXPECT_EQ(from_text.name, "inline");
+  EXPECT_TRUE(from_text.file.empty());
+  ASSERT_EQ(from_text.run_count(), 2u);
+  const nlohmann::json& scenario_input = from_text.variants[0].runs[0].inputs.at(0);
+  EXPECT_EQ(scenario_input["path"], "inline.yaml");
+  EXPECT_EQ(scenario_input["sha256"].get<std::string>().size(), 64u);
+
+  // The same runs from the parsed document.
+  const config::Document doc = config::from_string(text, "doc.yaml");
+  const Plan from_doc = make_plan_from_document(doc, kRoot + "/worlds");
+  EXPECT_EQ(from_doc.name, "doc");
+  EXPECT_EQ(from_doc.variants[0].runs[1].config_used, from_text.variants[0].runs[1].config_used);
+
+  try {
+    make_plan_from_text("runs: {count: 0}\n", "inline.yaml", kRoot + "/worlds");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("inline.yaml"));
+    EXPECT_THAT(e.what(), HasSubstr("runs.count"));
+  }
+}
+
 }  // namespace
 }  // namespace lavender::sim

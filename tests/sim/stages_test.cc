@@ -8,6 +8,7 @@
 #include "lavender/sim/plan.h"
 #include "lavender/render/renderer.h"
 #include "lavender/sim/recorder.h"
+#include "lavender/sim/open_run.h"
 #include "lavender/sim/run.h"
 
 namespace lavender::sim {
@@ -18,11 +19,15 @@ const std::string kRoot = LAVENDER_SOURCE_DIR;
 // The smoke scenario's run, one simulated second of it: 240 ticks, 15 frames.
 struct Fixture {
   RunPlan plan = make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=1"}).variants.at(0).runs.at(0);
-  std::shared_ptr<const World> world = load_world(plan.params.world, plan.params.robot, plan.seed);
-  render::Context context;
-  render::Scene scene{context, world->field, *world->meshes, plan.params.render};
-  render::View view{scene};
-  std::unique_ptr<perception::Segmenter> segmenter = perception::make_basic_segmenter(plan.params.perception);
+  RunCache cache{perception::make_basic_segmenter};
+
+  // The run stepped to its end.
+  RunResult whole() {
+    OpenRun run = cache.open(plan);
+    while (run.step()) {
+    }
+    return std::move(run).finish();
+  }
 };
 
 Fixture& fixture() {
@@ -62,16 +67,17 @@ void expect_same_run(const RunResult& a, const RunResult& b) {
 
 TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
   Fixture& f = fixture();
-  const RunResult whole = simulate(f.world, f.plan, f.view, *f.segmenter);
+  const RunResult whole = f.whole();
   ASSERT_EQ(whole.outcome, Outcome::kTimeout);
   ASSERT_EQ(whole.trajectory.size(), 240u);
 
-  RunState run = start_run(f.world, f.plan);
-  EXPECT_EQ(f.world->physics_scene.use_count(), 2);  // the world's scene, not one of its own
+  OpenRun open = f.cache.open(f.plan);
+  RunState& run = open.state();
+  EXPECT_EQ(run.world().physics_scene.use_count(), 2);  // the world's scene, not one of its own
   int frames = 0, masks = 0, decisions = 0;
   while (!run.ended()) {
     const std::int64_t tick = run.tick();
-    sense(run, f.view);
+    sense(run, open.view());
     if (run.camera_tick()) {
       // A video writer would take the frame here.
       EXPECT_EQ(tick % 16, 0);
@@ -79,7 +85,7 @@ TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
       EXPECT_EQ(run.frame().label.rows, run.params().camera.height);
       ++frames;
     }
-    perceive(run, *f.segmenter);
+    perceive(run, open.segmenter());
     if (run.camera_tick()) {
       EXPECT_EQ(run.mask().cols, run.params().perception.width);
       EXPECT_EQ(run.mask().rows, run.params().perception.height);
@@ -100,7 +106,7 @@ TEST(Stages, CalledOneByOneTheyDriveTheRunSimulateDrives) {
   EXPECT_EQ(masks, 15);
   EXPECT_EQ(decisions, 15);
   ASSERT_EQ(run.verdict()->check, Check::kTimeLimit);
-  expect_same_run(finish(std::move(run)), whole);
+  expect_same_run(std::move(open).finish(), whole);
 }
 
 // A recorder that counts what it hears and asks for colour, as the bag and
@@ -127,11 +133,11 @@ class CountingRecorder final : public RunRecorder {
 
 TEST(Stages, ARecordedRunIsThePlainRunWithColour) {
   Fixture& f = fixture();
-  const RunResult plain = simulate(f.world, f.plan, f.view, *f.segmenter);
+  const RunResult plain = f.whole();
   Recorders recorders;
   recorders.push_back(std::make_unique<CountingRecorder>());
   const auto& counted = static_cast<const CountingRecorder&>(*recorders.front());
-  const RunResult recorded = simulate_recorded(f.world, f.plan, f.view, *f.segmenter, recorders);
+  const RunResult recorded = f.cache.open(f.plan).run_to_end(recorders);
   EXPECT_EQ(counted.begun, 1);
   EXPECT_EQ(counted.frames, 15);  // the oracle's run renders no colour unless a recorder asks
   EXPECT_EQ(counted.ended_with, 240u);
@@ -140,22 +146,23 @@ TEST(Stages, ARecordedRunIsThePlainRunWithColour) {
 
 TEST(Stages, AStageOutOfOrderThrows) {
   Fixture& f = fixture();
-  RunState run = start_run(f.world, f.plan);
+  OpenRun open = f.cache.open(f.plan);
+  RunState& run = open.state();
   EXPECT_THROW(decide(run), std::logic_error);  // sense is due
-  sense(run, f.view);
-  EXPECT_THROW(sense(run, f.view), std::logic_error);
+  sense(run, open.view());
+  EXPECT_THROW(sense(run, open.view()), std::logic_error);
   EXPECT_THROW(actuate(run), std::logic_error);
-  perceive(run, *f.segmenter);
+  perceive(run, open.segmenter());
   decide(run);
   actuate(run);
   record(run);
   EXPECT_THROW(finish(std::move(run)), std::logic_error);  // not ended
   monitor(run);
   EXPECT_EQ(run.next(), Stage::kSense);
-  while (step(run, f.view, *f.segmenter)) {
+  while (step(run, open.view(), open.segmenter())) {
   }
   EXPECT_EQ(run.next(), Stage::kEnded);
-  EXPECT_THROW(sense(run, f.view), std::logic_error);  // the run has ended
+  EXPECT_THROW(sense(run, open.view()), std::logic_error);  // the run has ended
 }
 
 }  // namespace

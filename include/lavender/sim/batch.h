@@ -47,6 +47,7 @@ struct BatchOptions {
   double stall_timeout_s = 600;  // a running worker silent this long is killed as hung
   std::size_t fields_per_worker = 2;  // fields each worker keeps (worker.h)
   RecorderFactory make_recorders = {};  // what each run records besides its files (recorder.h)
+  std::shared_ptr<const LoadedInputs> loaded = {};  // what planning loaded (plan.h), or null
   // Called as an item is handed to a worker.
   std::function<void(std::size_t item)> on_start = {};
   // Called with every progress report of a run in flight: its item, the

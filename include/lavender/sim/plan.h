@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,7 @@ struct Plan {
   nlohmann::json config_used;        // the scenario's settings with defaults filled in (before per-run changes)
   std::vector<std::string> sweep_keys;
   std::vector<Variant> variants;     // one, without a sweep
+  std::shared_ptr<const LoadedInputs> loaded;  // what planning loaded, for the runs (run_plan.h)
   std::size_t run_count() const;
 };
 

@@ -38,8 +38,13 @@ using Recorders = std::vector<std::unique_ptr<RunRecorder>>;
 // into run_dir (made before their begin()).
 using RecorderFactory = std::function<Recorders(const RunPlan& plan, const std::filesystem::path& run_dir)>;
 
-// simulate() with every stage followed by the recorders' after(): the same
-// run, the same result.
+// Drives a started run to its end, every stage followed by the recorders'
+// after(), and returns finish()'s result (the recorders' end() has seen
+// it): the same run, the same result as without them.
+RunResult drive_to_end(RunState&& run, render::View& view, perception::Segmenter& segmenter, Recorders& recorders,
+                       const ProgressFn& progress = {});
+
+// simulate() with recorders: start_run, then drive_to_end.
 RunResult simulate_recorded(std::shared_ptr<const World> world, const RunPlan& plan, render::View& view,
                             perception::Segmenter& segmenter, Recorders& recorders, const ProgressFn& progress = {},
                             std::unique_ptr<Driver> driver = nullptr);

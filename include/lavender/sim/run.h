@@ -86,6 +86,7 @@ class RunState {
   RunState& operator=(RunState&&) = default;
 
   const World& world() const { return *world_; }
+  std::shared_ptr<const World> shared_world() const { return world_; }  // to keep it past the run
   const ScenarioParams& params() const { return params_; }
   int corridor() const { return corridor_; }                // the field's corridor it starts in
   const Course& course() const { return *course_; }

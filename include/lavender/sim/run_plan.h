@@ -4,10 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "lavender/field/spec.h"
+#include "lavender/physics/urdf_model.h"
 #include "lavender/sim/result.h"
 #include "lavender/sim/scenario.h"
 
@@ -23,6 +26,15 @@ struct RunPlan {
   nlohmann::json config_used;       // params as JSON, defaults filled in
   nlohmann::json inputs;            // the files it reads, hashed (provenance.h)
   nlohmann::json command;           // the command line that planned it, or null
+};
+
+// What planning loaded to check a plan's files, kept for its runs so that
+// they are not loaded twice (open_run.h's RunCache takes it): the robot
+// models by robot.urdf as found, and the world specs by world_spec_key
+// (world.h).
+struct LoadedInputs {
+  std::map<std::string, physics::RobotModel> robots;
+  std::map<std::string, field::WorldSpec> world_specs;
 };
 
 // A result that names its run (index, id, type, seed, corridor, configuration)

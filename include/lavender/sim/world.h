@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "lavender/field/field.h"
+#include "lavender/field/spec.h"
 #include "lavender/mesh/model_meshes.h"
 #include "lavender/physics/static_scene.h"
 #include "lavender/physics/urdf_model.h"
@@ -31,6 +32,11 @@ struct World {
 // the world file or on the search path. `world.file` and `robot.urdf` are
 // paths as found by planning (plan.h). Throws InputError.
 field::Field make_field(const WorldRef& world, std::uint64_t run_seed);
+// The same from the world's spec, loaded already (planning's: plan.h).
+field::Field make_field(const field::WorldSpec& spec, const WorldRef& world, std::uint64_t run_seed);
+
+// What a world spec is loaded from: its file and overrides, as one key.
+std::string world_spec_key(const WorldRef& world);
 
 // Loads a whole world. `with_meshes` false skips the meshes (validation only).
 // Throws InputError.
