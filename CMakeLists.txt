@@ -51,7 +51,7 @@ if(LAVENDER_BUILD_BENCHMARKS)
 endif()
 
 # One library per module; the order follows the dependencies.
-set(LAVENDER_MODULES common config geometry io control perception nn replay mesh field render physics mission sim bag video)
+set(LAVENDER_MODULES common config geometry io control perception nn replay mesh field render physics mission sim campaign bag video)
 if(LAVENDER_FUZZ)
   list(REMOVE_ITEM LAVENDER_MODULES bag video)  # recorders: no loader to fuzz
 endif()

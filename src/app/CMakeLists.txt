@@ -9,7 +9,7 @@ target_sources(lavender PRIVATE cmd_render.cc)
 target_link_libraries(lavender PRIVATE lavender_render)
 # lavender run, merge and regress: the closed loop, its results, shards and their regression.
 target_sources(lavender PRIVATE cmd_regress.cc cmd_run.cc cmd_merge.cc)
-target_link_libraries(lavender PRIVATE lavender_sim)
+target_link_libraries(lavender PRIVATE lavender_campaign lavender_sim)
 # Recorders (ROS bags, videos) and bag replay.
 target_sources(lavender PRIVATE recorders.cc)
 target_link_libraries(lavender PRIVATE lavender_bag lavender_video)

@@ -10,7 +10,7 @@
 #include "lavender/io/files.h"
 #include "lavender/sim/plan_reports.h"
 #include "lavender/sim/report.h"
-#include "lavender/sim/shard.h"
+#include "lavender/campaign/shard.h"
 
 namespace lavender::app {
 namespace {
@@ -48,22 +48,22 @@ int cmd_merge(const Argv& argv) {
   if (!args) return kExitOk;
   if (!args->value("--out")) throw InputError("lavender merge: --out DIR is required");
   std::vector<fs::path> dirs(args->positional().begin(), args->positional().end());
-  const std::vector<sim::Shard> shards = sim::read_shards(dirs);
-  const sim::Merge merge = sim::find_runs(shards);
+  const std::vector<campaign::Shard> shards = campaign::read_shards(dirs);
+  const campaign::Merge merge = campaign::find_runs(shards);
   const sim::PlanOutline& outline = shards.front().manifest.outline;
   if (!merge.complete()) {
     std::cerr << "lavender merge: " << outline.name << ": " << merge.missing.size() << " of " << count_of(static_cast<long long>(merge.runs.size()), "run")
               << " missing, " << merge.duplicated.size() << " duplicated; nothing written\n"
-              << sim::merge_report(shards, merge);
+              << campaign::merge_report(shards, merge);
     return kExitFailure;
   }
-  std::vector<sim::VariantResult> variants = sim::merged_results(shards, merge);
+  std::vector<sim::VariantResult> variants = campaign::merged_results(shards, merge);
 
   const fs::path out = *args->value("--out");
   io::OutputRule rule = output_rule(*args, "--out " + out.string());
   rule.inputs_inside = dirs;  // DIR/shards/K merged into DIR: the shards stay
   const io::OutputFolder folder(out, rule);
-  for (const sim::MergedRun& run : merge.runs) copy_run(run.found_in.front(), outline.run_dir(out, run.variant, run.run));
+  for (const campaign::MergedRun& run : merge.runs) copy_run(run.found_in.front(), outline.run_dir(out, run.variant, run.run));
   std::string printed;
   bool any_error = false;
   for (std::size_t v = 0; v < variants.size(); ++v) {

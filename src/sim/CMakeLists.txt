@@ -1,15 +1,22 @@
 # Two libraries, so that results code (tables, plots, regression) links
 # neither GL nor Bullet:
 # - sim_results: what a run produced and everything made from it;
-# - sim: scenarios, plans, the closed loop and batches of runs.
+# - sim: the closed loop: scenarios' settings, a run's plan, world, course,
+#   drivers, stages, monitors and recorders, and opening a run.
+# Plans of whole scenarios, batches, workers and shards are the campaign's
+# (src/campaign).
 lavender_module(sim_results
   FOLDER sim
-  HEADERS result.h metrics.h report.h plots.h regress.h sweep_report.h outline.h plan_reports.h shard.h provenance.h
-  SOURCES result.cc metrics.cc report.cc plots.cc regress.cc sweep_report.cc outline.cc plan_reports.cc shard.cc provenance.cc
+  HEADERS result.h metrics.h report.h plots.h regress.h sweep_report.h outline.h plan_reports.h provenance.h
+  SOURCES result.cc metrics.cc report.cc plots.cc regress.cc sweep_report.cc outline.cc plan_reports.cc provenance.cc
   DEPS lavender_field lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
   PRIVATE_DEPS lavender_io opencv_imgproc)
 lavender_module(sim
-  SOURCES scenario.cc run_plan.cc world.cc monitors.cc latency_queue.cc odometry.cc controller_camera.cc driver.cc course.cc run.cc coverage.cc open_run.cc plan.cc worker.cc channel.cc worker_process.cc batch.cc
+  FOLDER sim
+  HEADERS scenario.h run_plan.h world.h monitors.h latency_queue.h odometry.h controller_camera.h driver.h course.h
+          run.h coverage.h open_run.h recorder.h
+  SOURCES scenario.cc run_plan.cc world.cc monitors.cc latency_queue.cc odometry.cc controller_camera.cc driver.cc course.cc
+          run.cc coverage.cc open_run.cc
   DEPS lavender_sim_results lavender_field lavender_mesh lavender_render lavender_physics lavender_control lavender_mission lavender_perception
        lavender_config lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
   PRIVATE_DEPS lavender_io opencv_imgproc)

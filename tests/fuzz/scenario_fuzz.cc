@@ -1,10 +1,10 @@
-// A scenario (scenarios/*.yaml) through sim::make_plan, as `lavender run`
+// A scenario (scenarios/*.yaml) through campaign::make_plan, as `lavender run`
 // reads it: the YAML document, its keys and rules, the sweep and run list
 // expanded, and the world each run names (worlds/ of the repository).
 #include <cstdlib>
 
 #include "fuzz_input.h"
-#include "lavender/sim/plan.h"
+#include "lavender/campaign/plan.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // World files and the URDF are found from the repository's root, wherever
@@ -16,6 +16,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace lavender;
   const auto file = fuzz::write_input(fuzz::fresh_folder(), "scenario.yaml", fuzz::bytes(data, size));
-  fuzz::expect_only_input_errors([&] { sim::make_plan(file, {}); });
+  fuzz::expect_only_input_errors([&] { campaign::make_plan(file, {}); });
   return 0;
 }

@@ -9,7 +9,7 @@
 #include "cli.h"
 #include "lavender/control/controller.h"
 #include "lavender/perception/label_segmenters.h"
-#include "lavender/sim/plan.h"
+#include "lavender/campaign/plan.h"
 #include "lavender/sim/report.h"
 
 namespace lavender::sim {
@@ -40,7 +40,7 @@ struct Driven {
 // The scenario's first run opened from its text, driven by PaperDriver.
 Driven drive_with_paper_driver(const std::string& scenario) {
   const std::string text = testing::read_text(kRoot + "/scenarios/" + scenario);
-  const Plan plan = make_plan_from_text(text, scenario, kRoot + "/scenarios");
+  const campaign::Plan plan = campaign::make_plan_from_text(text, scenario, kRoot + "/scenarios");
   const RunPlan& r = plan.variants.at(0).runs.at(0);
   Driven d;
   RunCache cache(perception::make_basic_segmenter);
@@ -77,7 +77,7 @@ TEST(OpenRun, ACoverageRunResetsTheTestsDriverAtEachHandOver) {
 }
 
 TEST(OpenRun, ACacheKeepsTheFieldForTheNextRun) {
-  const Plan plan = make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=0.5", "runs.count=2"});
+  const campaign::Plan plan = campaign::make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=0.5", "runs.count=2"});
   RunCache cache(perception::make_basic_segmenter);
   Recorders none;
   const RunResult first = cache.open(plan.variants[0].runs[0]).run_to_end(none);

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "lavender/perception/label_segmenters.h"
-#include "lavender/sim/plan.h"
+#include "lavender/campaign/plan.h"
 #include "lavender/render/renderer.h"
 #include "lavender/sim/recorder.h"
 #include "lavender/sim/open_run.h"
@@ -18,7 +18,7 @@ const std::string kRoot = LAVENDER_SOURCE_DIR;
 
 // The smoke scenario's run, one simulated second of it: 240 ticks, 15 frames.
 struct Fixture {
-  RunPlan plan = make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=1"}).variants.at(0).runs.at(0);
+  RunPlan plan = campaign::make_plan(kRoot + "/scenarios/smoke.yaml", {"monitors.time_limit_s=1"}).variants.at(0).runs.at(0);
   RunCache cache{perception::make_basic_segmenter};
 
   // The run stepped to its end.

@@ -16,7 +16,7 @@
 #include "lavender/sim/report.h"
 #include "lavender/sim/run_plan.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
 
 class Worker {
  public:
@@ -25,13 +25,13 @@ class Worker {
   // recorders a run asks for (recorder.h); none, or none asked for, runs
   // plain simulate().
   // `loaded`: what planning loaded (plan.h), used instead of loading it again.
-  explicit Worker(SegmenterFactory make_segmenter, std::size_t max_fields = 2, RecorderFactory make_recorders = {},
-                  std::shared_ptr<const LoadedInputs> loaded = nullptr);
+  explicit Worker(sim::SegmenterFactory make_segmenter, std::size_t max_fields = 2, sim::RecorderFactory make_recorders = {},
+                  std::shared_ptr<const sim::LoadedInputs> loaded = nullptr);
 
   // Builds the segmenters these runs need, ahead of any run (its time
   // counts towards the next run's set-up): throws what the factory throws
   // (InputError for weights that do not load).
-  void prepare(const std::vector<const RunPlan*>& runs) { cache_.prepare(runs); }
+  void prepare(const std::vector<const sim::RunPlan*>& runs) { cache_.prepare(runs); }
 
   // Runs `plan` and writes its files into `run_dir` (created if missing):
   // the recorders' files (run.bag, run.mp4) as the run ends, then
@@ -40,16 +40,16 @@ class Worker {
   // and the texts written. Exceptions propagate; nothing is cached from a
   // part that threw.
   struct Finished {
-    RunResult result;
-    RunFileTexts files;
+    sim::RunResult result;
+    sim::RunFileTexts files;
   };
-  Finished run(const RunPlan& plan, const std::filesystem::path& run_dir, const ProgressFn& progress = {});
+  Finished run(const sim::RunPlan& plan, const std::filesystem::path& run_dir, const sim::ProgressFn& progress = {});
 
   std::size_t fields_cached() const { return cache_.fields_cached(); }
 
  private:
-  RunCache cache_;
-  RecorderFactory make_recorders_;
+  sim::RunCache cache_;
+  sim::RecorderFactory make_recorders_;
 };
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

@@ -1,4 +1,4 @@
-#include "lavender/sim/worker.h"
+#include "lavender/campaign/worker.h"
 
 #include <chrono>
 #include <utility>
@@ -9,7 +9,22 @@
 #include "lavender/sim/plots.h"
 #include "lavender/sim/report.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
+
+using sim::LoadedInputs;
+using sim::OpenRun;
+using sim::ProgressFn;
+using sim::RecorderFactory;
+using sim::Recorders;
+using sim::RunPlan;
+using sim::RunResult;
+using sim::SegmenterFactory;
+using sim::World;
+using sim::plot_coverage;
+using sim::plot_run;
+using sim::result_json;
+using sim::run_file_texts;
+using sim::write_samples_and_events;
 namespace fs = std::filesystem;
 
 using Clock = std::chrono::steady_clock;
@@ -38,4 +53,4 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
   return done;
 }
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

@@ -13,14 +13,14 @@
 #include "lavender/sim/outline.h"
 #include "lavender/sim/run_plan.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
 
 using KeyValues = std::vector<std::pair<std::string, std::string>>;  // (key, value as written)
 
 struct Variant {
   std::string id;          // "" without a sweep, else "variant_000"...
   KeyValues values;        // the swept keys' values for this variant
-  std::vector<RunPlan> runs;
+  std::vector<sim::RunPlan> runs;
 };
 
 struct Plan {
@@ -30,7 +30,7 @@ struct Plan {
   nlohmann::json config_used;        // the scenario's settings with defaults filled in (before per-run changes)
   std::vector<std::string> sweep_keys;
   std::vector<Variant> variants;     // one, without a sweep
-  std::shared_ptr<const LoadedInputs> loaded;  // what planning loaded, for the runs (run_plan.h)
+  std::shared_ptr<const sim::LoadedInputs> loaded;  // what planning loaded, for the runs (run_plan.h)
   std::size_t run_count() const;
 };
 
@@ -51,10 +51,10 @@ Plan make_plan_from_document(const config::Document& document, const std::filesy
                              const std::vector<std::string>& cli_sets = {});
 
 // What the reports need of the plan (outline.h).
-PlanOutline outline_of(const Plan& plan);
+sim::PlanOutline outline_of(const Plan& plan);
 
 // A fingerprint of everything the runs will do: every run's configuration
 // as used, in plan order (shard.h). Equal plans, equal hashes.
 std::string plan_hash(const Plan& plan);
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

@@ -6,7 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-namespace lavender::sim::channel {
+namespace lavender::campaign::channel {
 namespace {
 
 constexpr std::size_t kHeader = 5;
@@ -90,4 +90,4 @@ double unpack_double(std::string_view bytes) {
   return v;
 }
 
-}  // namespace lavender::sim::channel
+}  // namespace lavender::campaign::channel

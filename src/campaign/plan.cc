@@ -1,4 +1,4 @@
-#include "lavender/sim/plan.h"
+#include "lavender/campaign/plan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
-#include "lavender/sim/shard.h"
+#include "lavender/campaign/shard.h"
 #include "lavender/field/generator.h"
 #include "lavender/field/spec.h"
 #include "lavender/mission/route.h"
@@ -17,7 +17,17 @@
 #include "lavender/sim/provenance.h"
 #include "lavender/sim/world.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
+
+using sim::InputHasher;
+using sim::LoadedInputs;
+using sim::OutlineVariant;
+using sim::PlanOutline;
+using sim::RunEntry;
+using sim::RunPlan;
+using sim::ScenarioParams;
+using sim::SweepParams;
+using sim::world_spec_key;
 namespace {
 
 std::string format_number(double x, bool integer) {
@@ -394,4 +404,4 @@ std::string plan_hash(const Plan& plan) {
   return fingerprint(nlohmann::json{{"name", plan.name}, {"runs", runs}}.dump());
 }
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

@@ -1,6 +1,6 @@
 // Expanding scenarios into runs: run lists, per-run changes, sweeps, and the
 // routing of world-spec keys.
-#include "lavender/sim/plan.h"
+#include "lavender/campaign/plan.h"
 
 #include <fstream>
 
@@ -10,7 +10,7 @@
 #include "cli.h"
 #include "lavender/common/error.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
 namespace {
 
 using ::testing::HasSubstr;
@@ -211,4 +211,4 @@ TEST_F(PlanTest, TextPlansAsItsFileDoesAndIsNamedInMessages) {
 }
 
 }  // namespace
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

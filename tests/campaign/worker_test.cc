@@ -2,15 +2,18 @@
 // fresh or has run nine others before it, on other fields and on the same
 // one; what the worker keeps is reused, and the second run on a cached field
 // starts without building anything.
-#include "lavender/sim/worker.h"
+#include "lavender/campaign/worker.h"
 
 #include <gtest/gtest.h>
 
 #include "cli.h"
 #include "lavender/perception/label_segmenters.h"
-#include "lavender/sim/plan.h"
+#include "lavender/campaign/plan.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
+
+using sim::RunPlan;
+using sim::SetupTiming;
 namespace {
 
 namespace fs = std::filesystem;
@@ -68,4 +71,4 @@ TEST(Worker, KeepsWhatItBuiltAndReusesIt) {
 }
 
 }  // namespace
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

@@ -1,7 +1,7 @@
 // Shards: K/N parsing and ownership (disjoint, complete, balanced), the
 // fingerprint's known answers, and shard.json read back as written or
 // refused with the key that is wrong.
-#include "lavender/sim/shard.h"
+#include "lavender/campaign/shard.h"
 
 #include <fstream>
 
@@ -11,7 +11,7 @@
 #include "cli.h"
 #include "lavender/common/error.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
 namespace {
 
 using ::testing::HasSubstr;
@@ -101,4 +101,4 @@ TEST(Shard, AShardJsonThatIsWrongNamesTheKey) {
 }
 
 }  // namespace
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

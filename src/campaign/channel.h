@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace lavender::sim::channel {
+namespace lavender::campaign::channel {
 
 enum class Type : std::uint8_t {
   // worker -> parent
@@ -52,4 +52,4 @@ std::string pack_double(double v);
 std::uint64_t unpack_u64(std::string_view bytes);  // 0 unless 8 bytes
 double unpack_double(std::string_view bytes);      // 0 unless 8 bytes
 
-}  // namespace lavender::sim::channel
+}  // namespace lavender::campaign::channel

@@ -2,7 +2,7 @@
 // or killed run recorded with its reason while the others go on, a hung
 // worker killed and replaced, and the same bytes whatever -j, the order
 // runs finish in, or a resume after a kill.
-#include "lavender/sim/batch.h"
+#include "lavender/campaign/batch.h"
 
 #include <algorithm>
 #include <csignal>
@@ -16,9 +16,14 @@
 #include "cli.h"
 #include "lavender/common/error.h"
 #include "lavender/perception/label_segmenters.h"
-#include "lavender/sim/plan.h"
+#include "lavender/campaign/plan.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
+
+using sim::Outcome;
+using sim::RunResult;
+using sim::SegmenterFactory;
+using sim::read_trajectory_csv;
 namespace {
 
 namespace fs = std::filesystem;
@@ -205,4 +210,4 @@ TEST(Batch, WeightsThatDoNotLoadStopTheBatchBeforeAnyRun) {
 }
 
 }  // namespace
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

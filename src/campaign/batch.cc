@@ -1,4 +1,4 @@
-#include "lavender/sim/batch.h"
+#include "lavender/campaign/batch.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -23,7 +23,18 @@
 #include "lavender/sim/report.h"
 #include "worker_process.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
+
+using sim::Outcome;
+using sim::RunPlan;
+using sim::RunResult;
+using sim::SegmenterFactory;
+using sim::changed_inputs;
+using sim::named_result;
+using sim::parse_result_json;
+using sim::parse_trajectory_csv;
+using sim::read_result_json;
+using sim::software_json;
 namespace fs = std::filesystem;
 
 std::vector<BatchItem> batch_items(const std::vector<RunPlan>& runs, const fs::path& dir, const std::string& prefix) {
@@ -407,4 +418,4 @@ std::vector<RunResult> run_batch(const std::vector<BatchItem>& items, const Batc
   return results;
 }
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

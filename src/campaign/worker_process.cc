@@ -10,7 +10,13 @@
 #include "channel.h"
 #include "lavender/io/files.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
+
+using sim::LoadedInputs;
+using sim::RecorderFactory;
+using sim::RunPlan;
+using sim::SegmenterFactory;
+using sim::result_json;
 namespace {
 
 namespace fs = std::filesystem;
@@ -75,4 +81,4 @@ void worker_main(int fd, const std::vector<BatchItem>& items, const std::vector<
   ::_exit(0);
 }
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

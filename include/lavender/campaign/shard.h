@@ -21,7 +21,7 @@
 #include "lavender/sim/result.h"
 #include "lavender/sim/sweep_report.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
 
 struct ShardSpec {
   int k = 1, n = 1;  // 1 <= k <= n
@@ -36,7 +36,7 @@ ShardSpec parse_shard(const std::string& text, const std::string& option = "--sh
 std::string fingerprint(const std::string& text);
 
 struct ShardManifest {
-  PlanOutline outline;
+  sim::PlanOutline outline;
   std::string plan_hash;        // of the plan: every run's configuration as used
   nlohmann::json software;      // name, version, commit of the program that ran it
   ShardSpec shard;
@@ -84,6 +84,6 @@ std::string merge_report(const std::vector<Shard>& shards, const Merge& merge);
 
 // The results of a complete merge, per variant, read from their result.json
 // (trajectories come from their files when the reports need them).
-std::vector<VariantResult> merged_results(const std::vector<Shard>& shards, const Merge& merge);
+std::vector<sim::VariantResult> merged_results(const std::vector<Shard>& shards, const Merge& merge);
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

@@ -1,4 +1,4 @@
-#include "lavender/sim/shard.h"
+#include "lavender/campaign/shard.h"
 
 #include <charconv>
 #include <cstdio>
@@ -10,7 +10,15 @@
 #include "lavender/sim/provenance.h"
 #include "lavender/sim/report.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
+
+using sim::PlanOutline;
+using sim::RunResult;
+using sim::VariantResult;
+using sim::changed_inputs;
+using sim::outline_from_json;
+using sim::outline_json;
+using sim::read_result_json;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -226,4 +234,4 @@ std::vector<VariantResult> merged_results(const std::vector<Shard>& shards, cons
   return variants;
 }
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign

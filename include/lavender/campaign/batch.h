@@ -26,18 +26,18 @@
 #include <vector>
 
 #include "lavender/sim/run_plan.h"
-#include "lavender/sim/worker.h"
+#include "lavender/campaign/worker.h"
 
-namespace lavender::sim {
+namespace lavender::campaign {
 
 struct BatchItem {
-  const RunPlan* run = nullptr;   // outlives the batch
+  const sim::RunPlan* run = nullptr;   // outlives the batch
   std::filesystem::path dir;      // the run's folder
   std::string label;              // in progress lines, e.g. "variant_003/run_00_seed_1"
 };
 
 // Items for `runs`, each in dir/<run id>/, labelled with `prefix` + id.
-std::vector<BatchItem> batch_items(const std::vector<RunPlan>& runs, const std::filesystem::path& dir,
+std::vector<BatchItem> batch_items(const std::vector<sim::RunPlan>& runs, const std::filesystem::path& dir,
                                    const std::string& prefix = "");
 
 struct BatchOptions {
@@ -46,8 +46,8 @@ struct BatchOptions {
   bool progress_bar = false;     // a live bar (a terminal); else one line per finished run
   double stall_timeout_s = 600;  // a running worker silent this long is killed as hung
   std::size_t fields_per_worker = 2;  // fields each worker keeps (worker.h)
-  RecorderFactory make_recorders = {};  // what each run records besides its files (recorder.h)
-  std::shared_ptr<const LoadedInputs> loaded = {};  // what planning loaded (plan.h), or null
+  sim::RecorderFactory make_recorders = {};  // what each run records besides its files (recorder.h)
+  std::shared_ptr<const sim::LoadedInputs> loaded = {};  // what planning loaded (plan.h), or null
   // Called as an item is handed to a worker.
   std::function<void(std::size_t item)> on_start = {};
   // Called with every progress report of a run in flight: its item, the
@@ -59,7 +59,7 @@ struct BatchOptions {
 // A finished item: its index in the list, its result (with its trajectory
 // as trajectory.csv holds it; none for a resumed run) and whether it was
 // resumed rather than run.
-using ResultFn = std::function<void(std::size_t item, RunResult&& result, bool resumed)>;
+using ResultFn = std::function<void(std::size_t item, sim::RunResult&& result, bool resumed)>;
 
 class Batch {
  public:
@@ -67,7 +67,7 @@ class Batch {
   // builds the segmenters of every item before any run starts. Throws
   // InputError when one cannot be built (weights that do not load): no run
   // has started and nothing has been written.
-  Batch(const std::vector<BatchItem>& items, BatchOptions options, SegmenterFactory make_segmenter);
+  Batch(const std::vector<BatchItem>& items, BatchOptions options, sim::SegmenterFactory make_segmenter);
   ~Batch();  // stops the workers
   Batch(const Batch&) = delete;
   Batch& operator=(const Batch&) = delete;
@@ -85,7 +85,7 @@ class Batch {
 };
 
 // Everything at once: a Batch, run, with the results in item order.
-std::vector<RunResult> run_batch(const std::vector<BatchItem>& items, const BatchOptions& options,
-                                 const SegmenterFactory& make_segmenter);
+std::vector<sim::RunResult> run_batch(const std::vector<BatchItem>& items, const BatchOptions& options,
+                                 const sim::SegmenterFactory& make_segmenter);
 
-}  // namespace lavender::sim
+}  // namespace lavender::campaign
