@@ -1,39 +1,27 @@
 # The build enforces the layering (cmake/lavender.cmake): a library sees only
-# the headers of the libraries it links. Probes, built by the tests: one
-# that links lavender_control alone and includes a header of its own
-# dependencies must compile, and one that includes a physics header must
-# fail with the compiler's "No such file" for exactly that header; the
-# campaign sees the loop and the results, the loop no campaign and the
-# results no loop.
-add_library(layering_probe_declared OBJECT EXCLUDE_FROM_ALL declared_include.cc)
-target_link_libraries(layering_probe_declared PRIVATE lavender_control)
-add_library(layering_probe_undeclared OBJECT EXCLUDE_FROM_ALL undeclared_include.cc)
-target_link_libraries(layering_probe_undeclared PRIVATE lavender_control)
+# the headers of the libraries it links. Each probe is a file built against
+# one library by a test: one that includes headers of the library's own
+# dependencies must compile; one that includes a header of a module the
+# library does not link must fail with the compiler's "No such file" for
+# exactly that header.
+#
+# layering_probe(TEST SOURCE LIBRARY [MISSING header])
+function(layering_probe test source library)
+  cmake_parse_arguments(P "" "MISSING" "" ${ARGN})
+  get_filename_component(stem ${source} NAME_WE)
+  add_library(layering_probe_${stem} OBJECT EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(layering_probe_${stem} PRIVATE ${library})
+  add_test(NAME Layering.${test} COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layering_probe_${stem})
+  if(P_MISSING)
+    set_tests_properties(Layering.${test} PROPERTIES PASS_REGULAR_EXPRESSION "${P_MISSING}: No such file or directory")
+  endif()
+  set_tests_properties(Layering.${test} PROPERTIES LABELS layering RESOURCE_LOCK build_tree)
+endfunction()
 
-add_test(NAME Layering.ADeclaredIncludeCompiles
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layering_probe_declared)
-add_test(NAME Layering.AnUndeclaredIncludeDoesNotCompile
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layering_probe_undeclared)
-set_tests_properties(Layering.AnUndeclaredIncludeDoesNotCompile PROPERTIES
-  PASS_REGULAR_EXPRESSION "lavender/physics/world.h: No such file or directory")
-
-add_library(layering_probe_campaign OBJECT EXCLUDE_FROM_ALL campaign_sees_the_loop.cc)
-target_link_libraries(layering_probe_campaign PRIVATE lavender_campaign)
-add_library(layering_probe_loop OBJECT EXCLUDE_FROM_ALL loop_sees_no_campaign.cc)
-target_link_libraries(layering_probe_loop PRIVATE lavender_sim)
-add_library(layering_probe_results OBJECT EXCLUDE_FROM_ALL results_see_no_loop.cc)
-target_link_libraries(layering_probe_results PRIVATE lavender_sim_results)
-add_test(NAME Layering.TheCampaignSeesTheLoopAndTheResults
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layering_probe_campaign)
-add_test(NAME Layering.TheLoopSeesNoCampaign
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layering_probe_loop)
-set_tests_properties(Layering.TheLoopSeesNoCampaign PROPERTIES
-  PASS_REGULAR_EXPRESSION "lavender/campaign/plan.h: No such file or directory")
-add_test(NAME Layering.TheResultsSeeNoLoop
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layering_probe_results)
-set_tests_properties(Layering.TheResultsSeeNoLoop PROPERTIES
-  PASS_REGULAR_EXPRESSION "lavender/sim/run.h: No such file or directory")
-set_tests_properties(Layering.ADeclaredIncludeCompiles Layering.AnUndeclaredIncludeDoesNotCompile
-                     Layering.TheCampaignSeesTheLoopAndTheResults Layering.TheLoopSeesNoCampaign
-                     Layering.TheResultsSeeNoLoop PROPERTIES
-  LABELS layering RESOURCE_LOCK build_tree)
+layering_probe(ADeclaredIncludeCompiles declared_include.cc lavender_control)
+layering_probe(AnUndeclaredIncludeDoesNotCompile undeclared_include.cc lavender_control MISSING lavender/physics/world.h)
+# The campaign builds on the loop and the results; the loop never on the
+# campaign; results link neither GL nor Bullet.
+layering_probe(TheCampaignSeesTheLoopAndTheResults campaign_sees_the_loop.cc lavender_campaign)
+layering_probe(TheLoopSeesNoCampaign loop_sees_no_campaign.cc lavender_sim MISSING lavender/campaign/plan.h)
+layering_probe(TheResultsSeeNoLoop results_see_no_loop.cc lavender_sim_results MISSING lavender/sim/run.h)

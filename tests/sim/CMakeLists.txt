@@ -11,3 +11,11 @@ lavender_test(stages_test SOURCES stages_test.cc DEPS lavender_campaign)
 lavender_test(odometry_test SOURCES odometry_test.cc DEPS lavender_sim)
 lavender_test(coverage_test SOURCES coverage_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
 lavender_test(open_run_test SOURCES open_run_test.cc DEPS lavender_campaign lavender_testing)
+# A shared object against the loop (every library is position-independent),
+# loaded by its test with dlopen.
+add_library(lavender_shared_object_probe SHARED shared_object.cc)
+target_link_libraries(lavender_shared_object_probe PRIVATE lavender_campaign lavender_sim)
+set_target_properties(lavender_shared_object_probe PROPERTIES CXX_VISIBILITY_PRESET hidden)
+lavender_test(shared_object_test SOURCES shared_object_test.cc DEPS lavender_testing ${CMAKE_DL_LIBS})
+target_compile_definitions(shared_object_test PRIVATE LAVENDER_SHARED_OBJECT="$<TARGET_FILE:lavender_shared_object_probe>")
+add_dependencies(shared_object_test lavender_shared_object_probe)

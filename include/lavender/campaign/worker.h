@@ -2,7 +2,7 @@
 // which keeps the render Context, segmenters, robot models, plant meshes
 // and the last few fields from run to run, and its files written into the
 // run's folder. A run gives the same bytes whether its worker is fresh or
-// has run many others (tests/sim/worker_test.cc).
+// has run many others (tests/campaign/worker_test.cc).
 //
 // Threading: one thread at a time (the render Context's rule).
 #pragma once

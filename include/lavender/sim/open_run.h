@@ -4,17 +4,18 @@
 // world, its scene, a View, the segmenter, the driver and the started state.
 //
 //   sim::RunCache cache(nn::make_segmenter);
-//   const sim::Plan plan = sim::make_plan("scenarios/smoke.yaml", {});
+//   const campaign::Plan plan = campaign::make_plan("scenarios/smoke.yaml", {});  // campaign/plan.h
 //   sim::OpenRun run = cache.open(plan.variants[0].runs[0], std::make_unique<MyDriver>());
 //   while (run.step()) { /* read run.state() */ }
 //   const sim::RunResult result = std::move(run).finish();
 //
-// The program's workers, `lavender render` and `dataset`, the benchmarks,
-// the tests and the Python module all open runs (or views of a field) here.
+// The program's batch workers and the tests open their runs here; callers
+// that render a field without a run (lavender render and dataset, the
+// render benchmark) use render/field_view.h.
 //
 // Each run still makes its own View, physics world, drivers and random
 // streams, so a run gives the same bytes whether its cache is fresh or has
-// opened many others (tests/sim/worker_test.cc). What a run took to set up,
+// opened many others (tests/campaign/worker_test.cc). What a run took to set up,
 // and which parts came from the cache, is in its timing.setup (result.h).
 //
 // Threading: one thread at a time (the render Context's rule). A RunCache
