@@ -24,6 +24,9 @@ packages=(
   libssl-dev                         # SHA-256 of the files a run reads (libcrypto)
   nlohmann-json3-dev                 # JSON output
   libgtest-dev libgmock-dev          # tests
+  # The Python package (src/python, docs/python.md) for Debian's python3,
+  # and its tests.
+  python3-dev pybind11-dev python3-numpy python3-pytest
   libbenchmark-dev                   # benchmarks
   clang libclang-rt-14-dev           # fuzz targets: clang 14 with libFuzzer, ASan and UBSan (tools/fuzz.sh)
   # Slurm and munge for tools/slurm_submit.sh and the one-node cluster test

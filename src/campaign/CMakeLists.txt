@@ -5,5 +5,5 @@
 # module, a test) runs a sweep with it.
 lavender_module(campaign
   SOURCES plan.cc batch.cc worker.cc worker_process.cc channel.cc shard.cc campaign.cc
-  DEPS lavender_sim lavender_sim_results lavender_config lavender_common nlohmann_json::nlohmann_json
-  PRIVATE_DEPS lavender_io lavender_field lavender_mission lavender_physics lavender_perception)
+  DEPS lavender_sim lavender_sim_results lavender_io lavender_config lavender_common nlohmann_json::nlohmann_json
+  PRIVATE_DEPS lavender_field lavender_mission lavender_physics lavender_perception)

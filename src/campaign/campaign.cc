@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "lavender/common/text.h"
+#include "lavender/config/search_path.h"
 #include "lavender/io/files.h"
 #include "lavender/sim/plan_reports.h"
 #include "lavender/sim/provenance.h"
@@ -97,6 +99,80 @@ CampaignOutcome Campaign::run() {
     outcome.printed = sim::write_sweep_reports(out_, swept);
   }
   outcome.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return outcome;
+}
+
+fs::path find_scenario(const std::string& arg, const std::string& context) {
+  const bool bare_name = arg.find('/') == std::string::npos && fs::path(arg).extension().empty();
+  if (bare_name && !fs::exists(arg)) return config::find_cli_path("scenarios/" + arg + ".yaml", context, "scenario");
+  return config::find_cli_path(arg, context, "scenario file");
+}
+
+namespace {
+
+// The longest paths a run of the plan writes under its folder (a temporary
+// file beside each result, named with a process number of up to 7 digits),
+// checked against the system's limits before any run starts.
+std::vector<fs::path> longest_paths(const sim::PlanOutline& outline) {
+  const std::string tmp = ".tmp.4194304";
+  std::vector<fs::path> paths{"trajectories.png" + tmp, "summary.json" + tmp};
+  for (const std::string& key : outline.sweep_keys) paths.push_back(sim::sweep_picture_name(key) + tmp);
+  for (std::size_t v = 0; v < outline.variants.size(); ++v) {
+    for (std::size_t r = 0; r < outline.variants[v].runs.size(); ++r) {
+      paths.push_back(outline.run_dir("", v, r) / ("trajectory.tum" + tmp));
+    }
+  }
+  return paths;
+}
+
+}  // namespace
+
+ScenarioOutcome run_scenario(const ScenarioRequest& request, sim::SegmenterFactory make_segmenter,
+                             const std::function<void(const std::string&)>& announce) {
+  // Everything is read and checked here, before any run starts.
+  const fs::path scenario = find_scenario(request.scenario, request.scenario_option);
+  Plan plan = make_plan(scenario, request.sets);
+  for (Variant& v : plan.variants) {
+    for (sim::RunPlan& r : v.runs) r.command = request.command;
+  }
+  const sim::PlanOutline outline = outline_of(plan);
+  ScenarioOutcome outcome;
+  outcome.out = request.out ? *request.out : fs::path("results") / plan.name;
+  const fs::path& out = outcome.out;
+  io::OutputRule rule;
+  rule.label = (request.out ? request.out_option + " " : std::string("results folder ")) + out.string();
+  rule.existing = request.existing;
+  rule.can_resume = true;
+  rule.longest_paths = longest_paths(outline);
+  io::check_output_folder(out, rule);
+  if (rule.existing == io::Existing::kResume) sim::check_resumable(out, rule.label);
+
+  CampaignOptions options = request.options;
+  options.resume = rule.existing == io::Existing::kResume;
+  // The workers start and build the segmenters (loading weights) here: bad
+  // weights stop the command before any run, with nothing written.
+  Campaign runs(plan, out, options, std::move(make_segmenter));
+  const io::OutputFolder folder(out, rule);
+  // What an earlier plan left and this one does not write goes: the folder
+  // ends as a fresh run of this plan would leave it.
+  if (options.resume) sim::remove_entries_outside(out, outline);
+  // First, so that a shard killed part way still tells the merge what it
+  // owed; the scenario by its absolute path: the command that completes the
+  // shard may run from another folder.
+  const std::optional<ShardSpec>& shard = options.shard;
+  if (shard) runs.write_shard_manifest(fs::absolute(scenario).lexically_normal().string(), request.sets);
+  if (announce) {
+    const std::size_t at_once = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.jobs)),
+                                                      std::max<std::size_t>(runs.to_run(), 1));
+    announce(plan.name + ": " +
+             (shard ? "shard " + std::to_string(shard->k) + "/" + std::to_string(shard->n) + ", " +
+                          std::to_string(runs.listed()) + " of "
+                    : "") +
+             count_of(static_cast<long long>(plan.run_count()), "run") +
+             (plan.variants.size() > 1 ? " in " + count_of(static_cast<long long>(plan.variants.size()), "variant") : "") +
+             ", " + std::to_string(at_once) + " at a time, results in " + out.string());
+  }
+  outcome.campaign = runs.run();
   return outcome;
 }
 

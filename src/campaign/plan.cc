@@ -113,12 +113,6 @@ void apply_scenario_override(config::Document& doc, const std::string& assignmen
   config::apply_override(doc, assignment, origin);
 }
 
-std::string run_id(int index, std::uint64_t seed) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "run_%02d_seed_%llu", index, static_cast<unsigned long long>(seed));
-  return buf;
-}
-
 // The folder a key's relative path is looked up from: the working folder for
 // a value given with --set, else the scenario file's own folder.
 std::filesystem::path base_folder(const config::Document& doc, const std::string& key,
@@ -366,7 +360,7 @@ Plan plan_from(config::Document base, const ScenarioSource& source, const std::v
       run.params = config::read_document<ScenarioParams>(doc);
       run.index = static_cast<int>(i);
       run.seed = e.seed;
-      run.id = run_id(run.index, run.seed);
+      run.id = sim::run_id(run.index, run.seed);
       run.type = !e.type.empty() ? e.type : run.params.runs.type;
       run.corridor = e.corridor >= 0 ? e.corridor
                                      : run.params.corridors[i % run.params.corridors.size()];

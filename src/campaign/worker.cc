@@ -29,6 +29,19 @@ namespace fs = std::filesystem;
 
 using Clock = std::chrono::steady_clock;
 
+sim::RunFileTexts write_run_folder(const fs::path& run_dir, sim::RunResult& r, const field::Field& field,
+                                   int every_ticks) {
+  const auto t1 = Clock::now();
+  sim::RunFileTexts files = run_file_texts(r, every_ticks);
+  write_samples_and_events(run_dir, files);
+  io::write_bgr(run_dir / "trajectory.png", r.coverage ? plot_coverage(field, r) : plot_run(field, r));
+  r.timing.output_s = seconds_since(t1);
+  // result.json last, now with the output time: its presence marks the run finished.
+  files.result_json = result_json(r).dump(2) + "\n";
+  io::write_file_atomic(run_dir / "result.json", files.result_json);
+  return files;
+}
+
 Worker::Worker(SegmenterFactory make_segmenter, std::size_t max_fields, RecorderFactory make_recorders,
                std::shared_ptr<const LoadedInputs> loaded)
     : cache_(std::move(make_segmenter), max_fields, std::move(loaded)), make_recorders_(std::move(make_recorders)) {}
@@ -41,15 +54,7 @@ Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const
   const std::shared_ptr<const World> world = open.state().shared_world();  // for the picture, after the run
   Finished done{std::move(open).run_to_end(recorders, progress), {}};
   RunResult& r = done.result;
-  const auto t1 = Clock::now();
-  done.files = run_file_texts(r, plan.params.loop.trajectory_every_ticks);
-  write_samples_and_events(run_dir, done.files);
-  io::write_bgr(run_dir / "trajectory.png",
-                r.coverage ? plot_coverage(world->field, r) : plot_run(world->field, r));
-  r.timing.output_s = seconds_since(t1);
-  // result.json last, now with the output time: its presence marks the run finished.
-  done.files.result_json = result_json(r).dump(2) + "\n";
-  io::write_file_atomic(run_dir / "result.json", done.files.result_json);
+  done.files = write_run_folder(run_dir, r, world->field, plan.params.loop.trajectory_every_ticks);
   return done;
 }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <system_error>
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include "lavender/common/error.h"
@@ -13,12 +14,30 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path this_program() {
+// The file this code was loaded from: the program, or the shared object
+// (the Python module) it is linked into.
+fs::path this_binary() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&data_folders), &info) != 0 && info.dli_fname != nullptr) {
+    const fs::path so(info.dli_fname);
+    if (so.is_absolute() && so.filename().string().find(".so") != std::string::npos) return so;
+  }
   char exe[4096];
   const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
   if (n <= 0) return {};
   exe[n] = '\0';
   return fs::path(exe);
+}
+
+// The prefix a binary is installed under: <prefix>/bin/<program>, or a
+// Python module in <prefix>/lib/python3.X/dist-packages/lavender/.
+fs::path install_prefix(const fs::path& binary) {
+  const fs::path folder = binary.parent_path();
+  if (folder.filename() == "bin") return folder.parent_path();
+  if (folder.parent_path().filename() == "dist-packages" || folder.parent_path().filename() == "site-packages") {
+    return folder.parent_path().parent_path().parent_path().parent_path();
+  }
+  return folder.parent_path();
 }
 
 bool is_inside(const fs::path& file, const fs::path& folder) {
@@ -46,14 +65,15 @@ std::vector<fs::path> data_folders() {
       if (!entry.empty() && is_folder(entry)) folders.emplace_back(entry);
     }
   }
-  const fs::path exe = this_program();
-  // A program in the build folder reads the tree it was built from; an
-  // installed one never does, so that a stale checkout cannot shadow it.
-  if (!exe.empty() && is_inside(exe, LAVENDER_BUILD_DIR) && is_folder(LAVENDER_SOURCE_DIR)) {
+  const fs::path binary = this_binary();
+  // A program (or module) in the build folder reads the tree it was built
+  // from; an installed one never does, so that a stale checkout cannot
+  // shadow it.
+  if (!binary.empty() && is_inside(binary, LAVENDER_BUILD_DIR) && is_folder(LAVENDER_SOURCE_DIR)) {
     folders.emplace_back(LAVENDER_SOURCE_DIR);
   }
-  if (!exe.empty()) {
-    const fs::path share = exe.parent_path().parent_path() / LAVENDER_INSTALL_DATADIR;
+  if (!binary.empty()) {
+    const fs::path share = install_prefix(binary) / LAVENDER_INSTALL_DATADIR;
     if (is_folder(share)) folders.push_back(share.lexically_normal());
   }
   return folders;

@@ -6,6 +6,8 @@
 
 #include "lavender/render/egl_context.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -114,12 +116,16 @@ std::vector<Candidate> candidates(DeviceChoice choice, std::string& notes) {
   return out;
 }
 
+// The process that started EGL first (0: none), inherited across fork.
+pid_t egl_started_by = 0;
+
 // Tries one candidate; returns an empty string on success, else what failed.
 std::string try_create(const Candidate& c, EGLDisplay& display, EGLContext& context) {
   display = eglGetPlatformDisplayEXT(c.platform, c.native, nullptr);
   if (display == EGL_NO_DISPLAY) return "eglGetPlatformDisplayEXT: " + egl_error_name(eglGetError());
   EGLint major = 0, minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) return "eglInitialize: " + egl_error_name(eglGetError());
+  if (egl_started_by == 0) egl_started_by = ::getpid();
   if (!has_extension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
     return "no EGL_KHR_surfaceless_context";
   }
@@ -163,7 +169,14 @@ std::string gl_string(GLenum name) {
 
 }  // namespace
 
+bool egl_started() { return egl_started_by != 0; }
+
 EglContext::EglContext(DeviceChoice choice) : state_(std::make_unique<State>()) {
+  if (egl_started_by != 0 && egl_started_by != ::getpid()) {
+    throw std::runtime_error("EGL: this process was forked from process " + std::to_string(egl_started_by) +
+                             ", which had started EGL; Mesa's EGL does not survive fork: start the renderer only "
+                             "after forking, or start the process afresh (multiprocessing's spawn)");
+  }
   std::string notes;
   const std::vector<Candidate> list = candidates(choice, notes);
   std::string failures;

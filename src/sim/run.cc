@@ -118,20 +118,23 @@ void perceive(RunState& run, perception::Segmenter& segmenter) {
   run.mask_ = resized_nearest(segmenter.segment(in), run.params_.perception.width, run.params_.perception.height);
 }
 
+void with_driver_input(const RunState& run, const std::function<void(const DriverInput&)>& use) {
+  const cv::Mat depth = resized_nearest(run.frame_.depth_m, run.params_.perception.width, run.params_.perception.height);
+  use(DriverInput{.t_s = run.t_s(),
+                  .frame = run.frame_,
+                  .mask = run.mask_,
+                  .depth_m = depth,
+                  .odometry = run.odometry_.state().pose,
+                  .robot = run.robot(),
+                  .in_force = run.in_force_});
+}
+
 void decide(RunState& run) {
   enter(run.next_, Stage::kDecide, Stage::kActuate);
   if (!run.camera_tick_) return;
   {
     Stopwatch w(run.result_.timing.control_s);
-    const cv::Mat depth = resized_nearest(run.frame_.depth_m, run.params_.perception.width, run.params_.perception.height);
-    const DriverInput in{.t_s = run.t_s(),
-                         .frame = run.frame_,
-                         .mask = run.mask_,
-                         .depth_m = depth,
-                         .odometry = run.odometry_.state().pose,
-                         .robot = run.robot(),
-                         .in_force = run.in_force_};
-    run.decision_ = run.course_->driver().decide(in);
+    with_driver_input(run, [&](const DriverInput& in) { run.decision_ = run.course_->driver().decide(in); });
   }
   ++run.result_.timing.frames;
   run.commands_.push(run.tick_, physics::DriveCommand{run.decision_.command.v, run.decision_.command.omega});

@@ -7,6 +7,10 @@
 //
 //   campaign::Campaign c(plan, "results/smoke", options, nn::make_segmenter);
 //   const campaign::CampaignOutcome done = c.run();
+//
+// run_scenario() below is the whole of `lavender run` after its options:
+// the scenario found and planned, the output folder checked and locked,
+// the campaign run; lavender.run() in Python calls it too.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +22,7 @@
 #include "lavender/campaign/batch.h"
 #include "lavender/campaign/plan.h"
 #include "lavender/campaign/shard.h"
+#include "lavender/io/output_folder.h"
 #include "lavender/sim/open_run.h"
 #include "lavender/sim/outline.h"
 #include "lavender/sim/recorder.h"
@@ -71,5 +76,35 @@ class Campaign {
   std::vector<VariantProgress> variants_;
   std::unique_ptr<Batch> batch_;
 };
+
+// A scenario file as given, or a bare name (`smoke`) as
+// scenarios/smoke.yaml on the search path. Throws InputError naming
+// `context` ("SCENARIO") when neither exists.
+std::filesystem::path find_scenario(const std::string& arg, const std::string& context = "SCENARIO");
+
+struct ScenarioRequest {
+  std::string scenario;                      // a file, or a shipped scenario's name
+  std::string scenario_option = "SCENARIO";  // how messages name `scenario`
+  std::vector<std::string> sets;             // KEY=VALUE, as --set
+  std::optional<std::filesystem::path> out;  // default: results/<plan name> in the working folder
+  std::string out_option = "--out";          // how messages name `out` when it is given
+  io::Existing existing = io::Existing::kRefuse;  // what to do with a folder that holds something
+  nlohmann::json command;                    // what each result.json records as its command
+  CampaignOptions options;                   // resume follows `existing`
+};
+
+struct ScenarioOutcome {
+  CampaignOutcome campaign;
+  std::filesystem::path out;  // the results folder
+};
+
+// Plans the scenario (InputError before any run), checks the output folder
+// against the rule (io/output_folder.h; and, to resume, that it holds a
+// resumable run), starts the campaign, locks the folder (replacing or
+// pruning what the rule says), writes a shard's manifest, runs, and writes
+// the reports. `announce` hears the line that says what runs where, once
+// the workers are ready and before the first run.
+ScenarioOutcome run_scenario(const ScenarioRequest& request, sim::SegmenterFactory make_segmenter,
+                             const std::function<void(const std::string&)>& announce = {});
 
 }  // namespace lavender::campaign

@@ -18,6 +18,14 @@
 
 namespace lavender::campaign {
 
+// Writes an ended run's folder into `run_dir` (made if missing):
+// trajectory.csv, trajectory.tum, events.jsonl (a row every `every_ticks`
+// ticks, report.h), trajectory.png and, last, result.json, whose presence
+// marks the run finished; sets result.timing.output_s. Returns the texts
+// written.
+sim::RunFileTexts write_run_folder(const std::filesystem::path& run_dir, sim::RunResult& result,
+                                   const field::Field& field, int every_ticks);
+
 class Worker {
  public:
   // `max_fields`: how many fields (with their physics and render scenes) to

@@ -6,8 +6,10 @@
 // in order:
 //
 //   1. each entry of LAVENDER_PATH (colon-separated, like GAZEBO_MODEL_PATH);
-//   2. the source tree, when this program runs from its own build folder;
-//   3. the installed share folder: <prefix>/share/lavender beside <prefix>/bin.
+//   2. the source tree, when this program (or the Python module it is
+//      linked into) runs from its own build folder;
+//   3. the installed share folder: <prefix>/share/lavender beside
+//      <prefix>/bin, or above <prefix>/lib/python3.X/dist-packages/lavender/.
 //
 // So `worlds/curved.yaml` names a shipped world from any working folder, and
 // a user's own file beside their scenario wins over it. A file that is found

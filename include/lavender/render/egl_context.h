@@ -27,6 +27,13 @@ DeviceChoice parse_device_choice(const std::string& text);
 // LAVENDER_EGL_DEVICE, or kAuto when it is unset or empty.
 DeviceChoice device_choice_from_env();
 
+// Whether this process, or the one it was forked from, has started EGL.
+// Mesa's EGL does not survive fork: a child of a process that started it
+// cannot start it again (its driver's threads stayed in the parent), so an
+// EglContext made there throws a std::runtime_error that says so, instead of
+// hanging. Fork first, then render; or start the child afresh (exec, spawn).
+bool egl_started();
+
 struct ContextInfo {
   std::string platform;   // "device" or "surfaceless"
   std::string device;     // e.g. "hardware (EGL_NV_device_cuda)", "software (Mesa)"

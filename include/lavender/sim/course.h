@@ -30,6 +30,8 @@ class Course {
   virtual ~Course() = default;
   // The driver in charge this frame.
   virtual Driver& driver() = 0;
+  // The same, to look at (choosing it changes nothing).
+  const Driver& driver() const { return const_cast<Course&>(*this).driver(); }
   // The line the run's s and lateral are measured along now.
   virtual const geometry::Polyline2& centerline() const = 0;
   // Fills what the course adds to a sample (a coverage run's leg and phase).

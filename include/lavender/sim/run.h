@@ -70,6 +70,11 @@ void actuate(RunState& run);
 void record(RunState& run);
 void monitor(RunState& run);
 
+// Calls `use` with the driver's inputs for the frame just perceived, as the
+// decide stage hands them (for a caller that asks a driver between perceive
+// and decide: sim/frame_stepper.h). Only meaningful on a camera tick.
+void with_driver_input(const RunState& run, const std::function<void(const DriverInput&)>& use);
+
 // One tick: the six stages. Returns false once the run has ended.
 bool step(RunState& run, render::View& view, perception::Segmenter& segmenter);
 
@@ -122,6 +127,7 @@ class RunState {
   friend void record(RunState&);
   friend void monitor(RunState&);
   friend RunResult finish(RunState&&);
+  friend void with_driver_input(const RunState&, const std::function<void(const DriverInput&)>&);
 
   // Declared first, destroyed last: the physics and the course refer to it.
   std::shared_ptr<const World> world_;

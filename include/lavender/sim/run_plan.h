@@ -37,6 +37,14 @@ struct LoadedInputs {
   std::map<std::string, field::WorldSpec> world_specs;
 };
 
+// "run_03_seed_7": a run's folder name from its index and seed.
+std::string run_id(int index, std::uint64_t seed);
+
+// The same run with another run seed: its seed, id and config_used's "run"
+// entry changed, nothing else (its start pose and sensor noise are drawn
+// from the seed when the run starts).
+RunPlan reseeded(const RunPlan& plan, std::uint64_t seed);
+
 // A result that names its run (index, id, type, seed, corridor, configuration)
 // before anything has run: outcome kError until the run says otherwise.
 RunResult named_result(const RunPlan& plan);
