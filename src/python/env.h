@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ class Env {
   const sim::RunResult& result();
   void write(const std::filesystem::path& folder);
 
+  // Held by whoever uses the Env (module.cc): one thread at a time, the
+  // others are refused rather than racing on the run.
+  std::mutex& in_use() { return in_use_; }
+
  private:
   sim::FrameStepper& stepper();  // the run in progress; throws std::logic_error when none
 
@@ -55,6 +60,7 @@ class Env {
   std::shared_ptr<const sim::World> world_;  // the run's, kept past its end for write()
   std::optional<sim::FrameStepper> stepper_;
   std::optional<sim::RunResult> result_;  // once ended
+  std::mutex in_use_;
 };
 
 }  // namespace lavender::python

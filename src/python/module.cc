@@ -4,6 +4,7 @@
 // the buffer, so a view stays valid for as long as Python holds it. The GIL
 // is released while planning, opening and stepping.
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include <pybind11/numpy.h>
@@ -127,6 +128,18 @@ py::dict trajectory(const sim::RunResult& r) {
   return d;
 }
 
+// One thread at a time on an Env: another one that calls it meanwhile gets
+// a RuntimeError instead of racing on the run.
+class Exclusive {
+ public:
+  explicit Exclusive(Env& env) : lock_(env.in_use(), std::try_to_lock) {
+    if (!lock_.owns_lock()) throw std::runtime_error("this Env is in use by another thread: one thread at a time");
+  }
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+};
+
 std::optional<control::Velocity> command_of(const std::optional<std::pair<double, double>>& action) {
   if (!action) return std::nullopt;
   if (!std::isfinite(action->first) || !std::isfinite(action->second)) {
@@ -198,6 +211,7 @@ PYBIND11_MODULE(_lavender, m) {
            py::arg("scenario"), py::arg("sets"), py::arg("run"))
       .def("reset",
            [](Env& env, std::optional<std::uint64_t> seed) {
+             const python::Exclusive only(env);
              py::gil_scoped_release released;
              env.reset(seed);
            },
@@ -205,6 +219,7 @@ PYBIND11_MODULE(_lavender, m) {
       .def("step",
            [](Env& env, const std::optional<std::pair<double, double>>& action) {
              const std::optional<control::Velocity> command = python::command_of(action);
+             const python::Exclusive only(env);
              std::vector<sim::Event> events;
              {
                py::gil_scoped_release released;
@@ -215,19 +230,33 @@ PYBIND11_MODULE(_lavender, m) {
            py::arg("action"))
       .def("builtin_command",
            [](Env& env) -> std::optional<std::pair<double, double>> {
+             const python::Exclusive only(env);
              const auto c = env.builtin_command();
              if (!c) return std::nullopt;
              return std::pair{c->v, c->omega};
            })
-      .def("observation", &python::observation)
+      .def("observation",
+           [](Env& env) {
+             const python::Exclusive only(env);
+             return python::observation(env);
+           })
       .def("info",
            [](Env& env) {
-             py::dict d = python::info(env);
-             return d;
+             const python::Exclusive only(env);
+             return python::info(env);
            })
-      .def("result_json", [](Env& env) { return sim::result_json(env.result()).dump(); })
-      .def("trajectory", [](Env& env) { return python::trajectory(env.result()); })
+      .def("result_json",
+           [](Env& env) {
+             const python::Exclusive only(env);
+             return sim::result_json(env.result()).dump();
+           })
+      .def("trajectory",
+           [](Env& env) {
+             const python::Exclusive only(env);
+             return python::trajectory(env.result());
+           })
       .def("write", [](Env& env, const std::string& folder) {
+             const python::Exclusive only(env);
              py::gil_scoped_release released;
              env.write(folder);
            })

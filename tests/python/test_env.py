@@ -129,6 +129,36 @@ def test_several_envs_in_one_process_give_what_each_gives_alone():
     np.testing.assert_array_equal(b.result()["trajectory"]["lateral_m"], alone[1])
 
 
+def test_a_second_thread_on_one_env_is_refused_not_raced():
+    import threading
+    env = lavender.Env("paper_sim", overrides={"monitors.time_limit_s": 3.0})
+    env.reset()
+    refused, errors = [], []
+
+    def stepper():
+        try:
+            drive_on(env)
+        except RuntimeError as e:  # the main thread took a step in between and ended the run
+            errors.append(str(e))
+
+    worker = threading.Thread(target=stepper)
+    worker.start()
+    while worker.is_alive():
+        try:
+            env._core.builtin_command()
+        except RuntimeError as e:
+            refused.append(str(e))
+    worker.join()
+    assert refused and all("in use by another thread" in r or "ended" in r for r in refused)
+
+
+def drive_on(env):
+    done = False
+    while not done:
+        _, _, terminated, truncated, _ = env.step(None)
+        done = terminated or truncated
+
+
 def lateral_of_run(run):
     env = lavender.Env("paper_sim", overrides=SHORT, run=run)
     drive(env)
