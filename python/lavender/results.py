@@ -1,5 +1,6 @@
 """lavender.run and lavender.load: whole scenarios and their results folders."""
 
+import csv
 import json
 import os
 import subprocess
@@ -71,11 +72,11 @@ class Results:
         return f"Results({str(self.folder)!r}, {len(self.runs)} runs)"
 
 
-def _read_trajectory(csv):
+def _read_trajectory(file):
     """trajectory.csv as a dict of numpy arrays, one per column."""
-    with open(csv) as f:
+    with open(file) as f:
         header = f.readline().strip().split(",")
-    data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+    data = np.loadtxt(file, delimiter=",", skiprows=1, ndmin=2)
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
@@ -95,8 +96,8 @@ def load(folder):
         run_dir = result.parent
         entry = {"folder": run_dir, "result": json.loads(result.read_text()),
                  "variant": run_dir.parent.name if run_dir.parent != folder else ""}
-        csv = run_dir / "trajectory.csv"
-        entry["trajectory"] = _read_trajectory(csv) if csv.exists() else {}
+        trajectory = run_dir / "trajectory.csv"
+        entry["trajectory"] = _read_trajectory(trajectory) if trajectory.exists() else {}
         runs.append(entry)
     summary_file = folder / "summary.json"
     summary = json.loads(summary_file.read_text()) if summary_file.exists() else None
@@ -104,7 +105,6 @@ def load(folder):
     table = table_file.read_text() if table_file.exists() else None
     sweep = None
     if (folder / "sweep.csv").exists():
-        import csv as csvlib
         with open(folder / "sweep.csv") as f:
-            sweep = list(csvlib.DictReader(f))
+            sweep = list(csv.DictReader(f))
     return Results(folder, summary, runs, table, sweep)

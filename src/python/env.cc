@@ -48,15 +48,18 @@ void Env::reset(std::optional<std::uint64_t> seed) {
   stepper_.emplace(std::move(open), steered);
 }
 
-sim::FrameStepper& Env::stepper() {
+void Env::check_running() const {
   if (result_) throw std::logic_error("the run has ended and its result is made: reset() to run it again");
   if (!stepper_) throw std::logic_error("no run yet: call reset() first");
+}
+
+sim::FrameStepper& Env::stepper() {
+  check_running();
   return *stepper_;
 }
 
 const sim::RunState& Env::state() const {
-  if (result_) throw std::logic_error("the run has ended and its result is made: reset() to run it again");
-  if (!stepper_) throw std::logic_error("no run yet: call reset() first");
+  check_running();
   return stepper_->state();
 }
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <mutex>
+#include <thread>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,12 +46,14 @@ class Env {
   const sim::RunResult& result();
   void write(const std::filesystem::path& folder);
 
-  // Held by whoever uses the Env (module.cc): one thread at a time, the
-  // others are refused rather than racing on the run.
-  std::mutex& in_use() { return in_use_; }
+  // The thread that made the Env: its renderer's GL context is current
+  // there, and EGL binds a context to one thread, so module.cc refuses calls
+  // from any other.
+  std::thread::id owner() const { return owner_; }
 
  private:
-  sim::FrameStepper& stepper();  // the run in progress; throws std::logic_error when none
+  void check_running() const;    // throws std::logic_error when no run is in progress
+  sim::FrameStepper& stepper();  // the run in progress
 
   campaign::Plan plan_;
   sim::RunPlan original_;  // the plan's run
@@ -60,7 +62,7 @@ class Env {
   std::shared_ptr<const sim::World> world_;  // the run's, kept past its end for write()
   std::optional<sim::FrameStepper> stepper_;
   std::optional<sim::RunResult> result_;  // once ended
-  std::mutex in_use_;
+  std::thread::id owner_ = std::this_thread::get_id();
 };
 
 }  // namespace lavender::python

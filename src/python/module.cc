@@ -4,7 +4,7 @@
 // the buffer, so a view stays valid for as long as Python holds it. The GIL
 // is released while planning, opening and stepping.
 #include <cmath>
-#include <mutex>
+#include <thread>
 #include <stdexcept>
 
 #include <pybind11/numpy.h>
@@ -128,16 +128,16 @@ py::dict trajectory(const sim::RunResult& r) {
   return d;
 }
 
-// One thread at a time on an Env: another one that calls it meanwhile gets
-// a RuntimeError instead of racing on the run.
+// An Env is used from the thread that made it: its renderer's GL context is
+// current there (EGL binds a context to one thread), and a call from another
+// thread would abort the process in the driver. It gets a RuntimeError.
 class Exclusive {
  public:
-  explicit Exclusive(Env& env) : lock_(env.in_use(), std::try_to_lock) {
-    if (!lock_.owns_lock()) throw std::runtime_error("this Env is in use by another thread: one thread at a time");
+  explicit Exclusive(const Env& env) {
+    if (std::this_thread::get_id() != env.owner()) {
+      throw std::runtime_error("this Env was made on another thread: use an Env from the thread that made it");
+    }
   }
-
- private:
-  std::unique_lock<std::mutex> lock_;
 };
 
 std::optional<control::Velocity> command_of(const std::optional<std::pair<double, double>>& action) {

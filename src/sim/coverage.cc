@@ -32,6 +32,13 @@ ProgressWindow stuck_window(const MonitorParams& p, double start_t_s) {
   return {p.stuck_window_s, p.stuck_progress_m, start_t_s};
 }
 
+// The camera's calibration at the rendered frame's size (the headland reads
+// the depth image as rendered, not at the perception size).
+control::CameraGeometry depth_camera(const render::CameraParams& camera) {
+  const render::Intrinsics k = render::intrinsics(camera);
+  return controller_camera(camera, k.width, k.height);
+}
+
 Eigen::Vector2d xy_of(const physics::RobotState& robot) { return {robot.pose.x, robot.pose.y}; }
 
 // The headland controller behind the driver port: out of the row along the
@@ -96,10 +103,7 @@ class CoverageCourse final : public Course {
         route_(mission::plan_route(world.field, params_, "scenario")),
         dwa_(effective_dwa(plan.params)),
         row_driver_(std::move(row_driver)),
-        headland_(world.field,
-                  controller_camera(plan.params.camera, render::intrinsics(plan.params.camera).width,
-                                    render::intrinsics(plan.params.camera).height),
-                  params_.headland),
+        headland_(world.field, depth_camera(plan.params.camera), params_.headland),
         centerline_(world.field.corridors.at(static_cast<std::size_t>(plan.corridor)).centerline),
         row_length_m_(centerline_.length()),
         monitors_(plan.params.monitors, row_length_m_, ticks_of(plan.params.monitors.time_limit_s, plan.params.physics)) {

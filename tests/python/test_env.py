@@ -81,7 +81,7 @@ def test_observations_have_their_shapes_dtypes_and_contents():
     assert low.shape == (2,) and np.all(low < 0) and np.all(high > 0)
 
 
-def test_the_depth_is_the_renderers():
+def test_depth_and_labels_are_the_same_with_colour_and_without():
     env = lavender.Env("smoke", overrides=SHORT)
     obs, _ = env.reset()
     env2 = lavender.Env("smoke", overrides={**SHORT, "perception.segmenter": "colour"})
@@ -129,27 +129,25 @@ def test_several_envs_in_one_process_give_what_each_gives_alone():
     np.testing.assert_array_equal(b.result()["trajectory"]["lateral_m"], alone[1])
 
 
-def test_a_second_thread_on_one_env_is_refused_not_raced():
+def test_an_env_used_from_another_thread_raises_instead_of_aborting():
     import threading
-    env = lavender.Env("paper_sim", overrides={"monitors.time_limit_s": 3.0})
+    env = lavender.Env("smoke", overrides=SHORT)
     env.reset()
-    refused, errors = [], []
+    errors = []
 
-    def stepper():
-        try:
-            drive_on(env)
-        except RuntimeError as e:  # the main thread took a step in between and ended the run
-            errors.append(str(e))
+    def other_thread():
+        for call in (lambda: env.step(None), lambda: env.reset(), lambda: env.builtin_action()):
+            try:
+                call()
+            except RuntimeError as e:
+                errors.append(str(e))
 
-    worker = threading.Thread(target=stepper)
+    worker = threading.Thread(target=other_thread)
     worker.start()
-    while worker.is_alive():
-        try:
-            env._core.builtin_command()
-        except RuntimeError as e:
-            refused.append(str(e))
     worker.join()
-    assert refused and all("in use by another thread" in r or "ended" in r for r in refused)
+    assert len(errors) == 3 and all("made on another thread" in e for e in errors), errors
+    drive_on(env)  # still whole on its own thread
+    assert env.result()["outcome"] == "timeout"
 
 
 def drive_on(env):
