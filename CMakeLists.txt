@@ -54,7 +54,7 @@ if(LAVENDER_BUILD_BENCHMARKS)
 endif()
 
 # One library per module; the order follows the dependencies.
-set(LAVENDER_MODULES common config geometry io control perception nn replay mesh field render physics mission sim campaign bag video)
+set(LAVENDER_MODULES common config external geometry io control perception nn replay mesh field render physics mission sim campaign bag video)
 if(LAVENDER_FUZZ)
   list(REMOVE_ITEM LAVENDER_MODULES bag video)  # recorders: no loader to fuzz
 endif()
@@ -71,6 +71,9 @@ endif()
 add_subdirectory(src/app)
 add_subdirectory(src/python)
 install(DIRECTORY assets worlds scenarios DESTINATION ${LAVENDER_INSTALL_DATADIR})
+# An external controller's C++ client (docs/external.md): one header, no library.
+install(FILES include/lavender/external/client.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lavender/external)
+add_subdirectory(examples/external/cpp)
 add_subdirectory(tools)
 
 if(LAVENDER_BUILD_TESTS)

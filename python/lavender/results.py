@@ -13,7 +13,7 @@ from . import _lavender
 from .env import _sets
 
 
-def run(scenario, overrides=None, jobs=1, out=None, shard=None, replace=False, resume=False):
+def run(scenario, overrides=None, jobs=1, out=None, shard=None, replace=False, resume=False, allow_external=False):
     """Runs a scenario's plan exactly as `lavender run` does and returns load(out).
 
     The same folders and the same bytes as the program (each result.json
@@ -22,12 +22,15 @@ def run(scenario, overrides=None, jobs=1, out=None, shard=None, replace=False, r
     anything is refused unless replace=True, or resume=True (keep runs
     that finished with the same settings). shard: "K/N" runs the K-th of N
     parts and writes shard.json (its tables are `lavender merge`'s to write).
+    allow_external: let the scenario start the programs it names
+    (controller.mode or perception.segmenter external, docs/external.md),
+    as `lavender run --allow-external` does.
     """
     if replace and resume:
         raise ValueError("replace and resume: give one of them, not both")
     command = ["lavender.run", os.fspath(scenario)] + [f"--set {s}" for s in _sets(overrides)]
     args = [os.fspath(scenario), _sets(overrides), int(jobs), None if out is None else os.fspath(out), shard,
-            bool(replace), bool(resume), json.dumps(command)]
+            bool(replace), bool(resume), json.dumps(command), bool(allow_external)]
     if _lavender.egl_started():
         # This process has rendered (an Env): the batch's workers would be
         # forked from it, and Mesa's EGL does not survive fork.

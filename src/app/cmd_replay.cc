@@ -181,7 +181,8 @@ int cmd_replay(const Argv& argv) {
                             "printing one JSON object per frame.");
   const auto args = config_options(topic_options(parser))
                         .positional("DIR|BAG", "folder of recorded frames, or a ROS 1 bag (.bag)")
-                        .option("--segmenter", "mask|colour|nn", "how masks are made (default: perception.segmenter, nn)")
+                        .option("--segmenter", "mask|colour|nn|torchscript",
+                                "how masks are made (default: perception.segmenter, nn; torchscript: perception.torchscript.*)")
                         .option("--overlay", "DIR", "write a picture of each frame's decision there")
                         .flag(io::kReplaceFlag, "replace what the --overlay folder holds")
                         .parse(argv);
@@ -191,6 +192,10 @@ int cmd_replay(const Argv& argv) {
   const auto cfg = config::read_document<ReplayConfig>(doc);
   if (cfg.perception.segmenter == "oracle") {
     throw InputError("perception.segmenter: oracle needs rendered labels; for recorded masks use mask");
+  }
+  if (cfg.perception.segmenter == "external" || cfg.controller.mode == "external") {
+    throw InputError(std::string(cfg.controller.mode == "external" ? "controller.mode" : "perception.segmenter") +
+                     ": external processes run with lavender run (docs/external.md), not in replay");
   }
 
   const replay::RecordingNeeds needs{.rgb = cfg.perception.segmenter != "mask",

@@ -30,6 +30,9 @@ int cmd_run(const Argv& argv) {
                 "go on in a folder of an earlier run: keep each run that finished with the same settings, inputs\n"
                 "      and program, redo the others (saying why), and drop what the plan no longer has")
           .flag(io::kReplaceFlag, kReplaceHelp)
+          .flag("--allow-external",
+                "let the scenario start the programs it names (controller.mode: external); also\n"
+                "      LAVENDER_ALLOW_EXTERNAL=1")
           .flag("--bag", "record each run as a ROS bag, run.bag in its folder (loop.record_bag=true)")
           .flag("--video", "record each run as a video, run.mp4 in its folder (loop.record_video=true)")
           .option("--shard", "K/N",
@@ -45,6 +48,7 @@ int cmd_run(const Argv& argv) {
   if (args->value("--out")) request.out = *args->value("--out");
   request.existing = output_rule(*args, "", /*can_resume=*/true).existing;
   request.command = command_line("run", argv);
+  request.allow_external = args->flag("--allow-external");
   campaign::CampaignOptions& options = request.options;
   options.jobs = args->int_value_or("-j", 1);
   if (options.jobs < 1) throw InputError("-j: must be >= 1, got " + std::to_string(options.jobs));

@@ -132,6 +132,7 @@ ScenarioOutcome run_scenario(const ScenarioRequest& request, sim::SegmenterFacto
   // Everything is read and checked here, before any run starts.
   const fs::path scenario = find_scenario(request.scenario, request.scenario_option);
   Plan plan = make_plan(scenario, request.sets);
+  require_external_allowed(plan, request.allow_external);
   for (Variant& v : plan.variants) {
     for (sim::RunPlan& r : v.runs) r.command = request.command;
   }

@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <sstream>
+
+#include <unistd.h>
 
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
@@ -120,6 +123,37 @@ std::filesystem::path base_folder(const config::Document& doc, const std::string
   return doc.origin_of(key) == "--set" ? std::filesystem::path(".") : scenario_dir;
 }
 
+// An external process's program, found as a shell finds it: a first word
+// with a '/' from `base`, one without on this process's PATH; it must be
+// an executable file. It runs in the scenario's folder (docs/external.md).
+void find_command(external::ProcessParams& e, const std::string& context, const std::filesystem::path& base,
+                  const std::filesystem::path& scenario_dir) {
+  namespace fs = std::filesystem;
+  const std::string program = e.command.at(0);
+  std::vector<fs::path> candidates;
+  if (program.find('/') != std::string::npos) {
+    candidates.push_back(fs::path(program).is_absolute() ? fs::path(program) : base / program);
+  } else {
+    const char* path = std::getenv("PATH");
+    std::stringstream in(path ? path : "/usr/local/bin:/usr/bin:/bin");
+    for (std::string dir; std::getline(in, dir, ':');) candidates.push_back(fs::path(dir.empty() ? "." : dir) / program);
+  }
+  std::string searched;
+  for (const fs::path& c : candidates) {
+    std::error_code ec;
+    searched += (searched.empty() ? "" : ", ") + c.string();
+    if (!fs::is_regular_file(c, ec)) continue;
+    if (::access(c.c_str(), X_OK) != 0) {
+      throw InputError(context + ": " + c.string() + " is not executable (chmod +x it, or name its interpreter first: " +
+                       "[python3, " + program + "]), got " + config::describe(e.command));
+    }
+    e.command[0] = fs::absolute(c).lexically_normal().string();
+    e.folder = fs::absolute(scenario_dir).lexically_normal().string();
+    return;
+  }
+  throw InputError(context + ": no such program, got " + config::describe(e.command) + " (searched: " + searched + ")");
+}
+
 // Finds the files a run reads (config/search_path.h) and puts the paths found
 // into its parameters; config_used keeps them as written.
 void find_run_files(ScenarioParams& p, const config::Document& doc, const std::filesystem::path& scenario_dir) {
@@ -128,16 +162,27 @@ void find_run_files(ScenarioParams& p, const config::Document& doc, const std::f
   };
   find(p.world.file, "world.file", "world file");
   find(p.robot.urdf, "robot.urdf", "URDF file");
+  if (p.controller.mode == "external") {
+    find_command(*p.controller.external, doc.origin_of("controller.external.command") + ": controller.external.command",
+                 base_folder(doc, "controller.external.command", scenario_dir), scenario_dir);
+  }
+  if (p.perception.segmenter == "external") {
+    find_command(*p.perception.external, doc.origin_of("perception.external.command") + ": perception.external.command",
+                 base_folder(doc, "perception.external.command", scenario_dir), scenario_dir);
+  }
   if (p.perception.segmenter == "nn") {
     if (p.perception.model.empty()) p.perception.model = perception::kShippedModel;
     find(p.perception.model, "perception.model", "model file");
+  }
+  if (p.perception.segmenter == "torchscript") {
+    find(p.perception.torchscript->model, "perception.torchscript.model", "TorchScript model file");
   }
 }
 
 
 // The segmenters a closed-loop run can feed: it renders its frames, so it has
 // no recorded masks (`mask` is for lavender replay).
-const std::vector<std::string> kRunSegmenters{"oracle", "colour", "nn"};
+const std::vector<std::string> kRunSegmenters{"oracle", "colour", "nn", "torchscript", "external"};
 
 // What only the files can tell, each file read once: that the world loads and
 // has the corridor, and that the URDF is a robot the physics can drive.
@@ -251,6 +296,7 @@ nlohmann::json inputs_of(const ScenarioParams& p, const nlohmann::json& scenario
   list.push_back(h.entry("plant catalogue", plants.front()));
   for (std::size_t i = 1; i < plants.size(); ++i) list.push_back(h.entry("plant mesh", plants[i]));
   if (p.perception.segmenter == "nn") list.push_back(h.entry("model weights", p.perception.model));
+  if (p.perception.segmenter == "torchscript") list.push_back(h.entry("torchscript model", p.perception.torchscript->model));
   return list;
 }
 
@@ -380,6 +426,26 @@ Plan plan_from(config::Document base, const ScenarioSource& source, const std::v
 }
 
 }  // namespace
+
+void require_external_allowed(const Plan& plan, bool allowed) {
+  if (allowed) return;
+  if (const char* env = std::getenv("LAVENDER_ALLOW_EXTERNAL"); env != nullptr && std::string(env) == "1") return;
+  for (const Variant& v : plan.variants) {
+    for (const RunPlan& r : v.runs) {
+      const auto refuse = [&](const std::string& key, const std::vector<std::string>& command) {
+        throw InputError((plan.file.empty() ? plan.name : plan.file.string()) + ": " + key + ": the scenario starts the program " +
+                         config::describe(command) + "; a scenario runs programs only when told to: pass --allow-external " +
+                         "(or set LAVENDER_ALLOW_EXTERNAL=1)");
+      };
+      if (r.params.controller.mode == "external") {
+        refuse("controller.external.command", r.config_used["controller"]["external"]["command"].get<std::vector<std::string>>());
+      }
+      if (r.params.perception.segmenter == "external") {
+        refuse("perception.external.command", r.config_used["perception"]["external"]["command"].get<std::vector<std::string>>());
+      }
+    }
+  }
+}
 
 PlanOutline outline_of(const Plan& plan) {
   PlanOutline o{plan.name, plan.config_given, plan.config_used, plan.sweep_keys, {}};

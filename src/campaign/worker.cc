@@ -47,15 +47,20 @@ Worker::Worker(SegmenterFactory make_segmenter, std::size_t max_fields, Recorder
     : cache_(std::move(make_segmenter), max_fields, std::move(loaded)), make_recorders_(std::move(make_recorders)) {}
 
 Worker::Finished Worker::run(const RunPlan& plan, const fs::path& run_dir, const ProgressFn& progress) {
-  OpenRun open = cache_.open(plan);
-  Recorders recorders = make_recorders_ ? make_recorders_(plan, run_dir) : Recorders{};
-  // Recorders open their files in begin(), into the run's folder.
-  if (!recorders.empty()) fs::create_directories(run_dir);
-  const std::shared_ptr<const World> world = open.state().shared_world();  // for the picture, after the run
-  Finished done{std::move(open).run_to_end(recorders, progress), {}};
-  RunResult& r = done.result;
-  done.files = write_run_folder(run_dir, r, world->field, plan.params.loop.trajectory_every_ticks);
-  return done;
+  try {
+    OpenRun open = cache_.open(plan, externals_.driver_for(plan));
+    Recorders recorders = make_recorders_ ? make_recorders_(plan, run_dir) : Recorders{};
+    // Recorders open their files in begin(), into the run's folder.
+    if (!recorders.empty()) fs::create_directories(run_dir);
+    const std::shared_ptr<const World> world = open.state().shared_world();  // for the picture, after the run
+    Finished done{std::move(open).run_to_end(recorders, progress), {}};
+    externals_.finish(done.result);
+    done.files = write_run_folder(run_dir, done.result, world->field, plan.params.loop.trajectory_every_ticks);
+    return done;
+  } catch (...) {
+    externals_.abandon();  // a process mid-run is killed now, not at the next run
+    throw;
+  }
 }
 
 }  // namespace lavender::campaign

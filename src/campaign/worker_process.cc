@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "channel.h"
+#include "lavender/external/peer.h"
 #include "lavender/io/files.h"
 
 namespace lavender::campaign {
@@ -29,14 +30,16 @@ void send_or_exit(int fd, channel::Type type, std::string_view payload = {}) {
   }
 }
 
+// error.txt gets the whole text (an external process's last output lines
+// follow the reason); the result's reason is its first line.
 void report_failure(int fd, const BatchItem& item, const std::string& why) {
   try {
     fs::create_directories(item.dir);
-    io::write_file_atomic(item.dir / "error.txt", why + "\n");
+    io::write_file_atomic(item.dir / "error.txt", why + (why.empty() || why.back() != '\n' ? "\n" : ""));
   } catch (...) {
     // The parent records the reason either way.
   }
-  send_or_exit(fd, channel::Type::kFailed, why);
+  send_or_exit(fd, channel::Type::kFailed, why.substr(0, why.find('\n')));
 }
 
 void run_item(Worker& worker, const BatchItem& item, int fd) {
@@ -44,6 +47,8 @@ void run_item(Worker& worker, const BatchItem& item, int fd) {
     const auto progress = [fd](double sim_s) { send_or_exit(fd, channel::Type::kProgress, channel::pack_double(sim_s)); };
     const Worker::Finished done = worker.run(*item.run, item.dir, progress);
     send_or_exit(fd, channel::Type::kFinished, done.files.result_json + '\0' + done.files.trajectory_csv);
+  } catch (const external::Fault& f) {
+    report_failure(fd, item, external::with_output_tail(f));
   } catch (const std::exception& e) {
     report_failure(fd, item, e.what());
   } catch (...) {
@@ -77,6 +82,7 @@ void worker_main(int fd, const std::vector<BatchItem>& items, const std::vector<
     if (order->type != channel::Type::kRun || i >= items.size()) break;
     run_item(worker, items[i], fd);
   }
+  worker.close();
   std::fflush(nullptr);
   ::_exit(0);
 }

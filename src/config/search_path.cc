@@ -79,6 +79,30 @@ std::vector<fs::path> data_folders() {
   return folders;
 }
 
+std::optional<fs::path> python_package_folder() {
+  const fs::path binary = this_binary();
+  if (binary.empty()) return std::nullopt;
+  const auto holds_package = [](const fs::path& folder) {
+    std::error_code ec;
+    return fs::exists(folder / "lavender" / "__init__.py", ec);
+  };
+  if (binary.parent_path().filename() == "lavender" && holds_package(binary.parent_path().parent_path())) {
+    return binary.parent_path().parent_path();
+  }
+  if (is_inside(binary, LAVENDER_BUILD_DIR)) {
+    const fs::path built = fs::path(LAVENDER_BUILD_DIR) / "python";
+    return holds_package(built) ? std::optional<fs::path>(built) : std::nullopt;
+  }
+  std::error_code ec;
+  const fs::path lib = install_prefix(binary) / "lib";
+  if (!is_folder(lib)) return std::nullopt;
+  for (const fs::directory_entry& e : fs::directory_iterator(lib, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("python3", 0) == 0 && holds_package(e.path() / "dist-packages")) return e.path() / "dist-packages";
+  }
+  return std::nullopt;
+}
+
 Lookup look_up(const std::string& path, const fs::path& base_dir) {
   Lookup result;
   const fs::path p(path);

@@ -43,7 +43,8 @@ std::optional<std::uint32_t> record_crc(std::string_view data, std::uint32_t met
 
 class Zip {
  public:
-  Zip(std::string_view bytes, const std::string& name) : bytes_(bytes), name_(name) {}
+  Zip(std::string_view bytes, const std::string& name, const std::string& written_by)
+      : bytes_(bytes), name_(name), written_by_(written_by) {}
 
   [[noreturn]] void fail(const std::string& why) const {
     throw InputError(name_ + ": not a readable model file (" + why + ")");
@@ -70,7 +71,7 @@ class Zip {
     // A model is a zip archive (torch::save's): say what else it is, not
     // which part of a zip it lacks.
     if (bytes_.size() < 4 || u32(0) != 0x04034b50u) {
-      fail(std::string("not a zip archive, as lavender train writes") + (is_text() ? ": it is a text file" : ""));
+      fail("not a zip archive, as " + written_by_ + " writes" + (is_text() ? ": it is a text file" : ""));
     }
     // The end of central directory: 22 bytes and a comment of up to 65535.
     if (bytes_.size() < 22) fail("too short for a zip archive");
@@ -114,10 +115,13 @@ class Zip {
 
   std::string_view bytes_;
   const std::string& name_;
+  const std::string& written_by_;
 };
 
 }  // namespace
 
-void check_archive_integrity(std::string_view bytes, const std::string& name) { Zip(bytes, name).check(); }
+void check_archive_integrity(std::string_view bytes, const std::string& name, const std::string& written_by) {
+  Zip(bytes, name, written_by).check();
+}
 
 }  // namespace lavender::nn

@@ -16,7 +16,9 @@ namespace lavender::nn {
 
 // Throws InputError "<name>: not a readable model file (<why>)" unless
 // `bytes` is a zip archive whose every record is stored or deflated, lies
-// inside the file, and matches its CRC-32.
-void check_archive_integrity(std::string_view bytes, const std::string& name);
+// inside the file, and matches its CRC-32. `written_by` names what writes
+// such archives, for the message about a file that is no zip at all.
+void check_archive_integrity(std::string_view bytes, const std::string& name,
+                             const std::string& written_by = "lavender train");
 
 }  // namespace lavender::nn

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -58,14 +59,17 @@ double PixelCounts::iou() const { return ratio(tp, tp + fp + fn); }
 double PixelCounts::precision() const { return ratio(tp, tp + fp); }
 double PixelCounts::recall() const { return ratio(tp, tp + fn); }
 
-EvalReport evaluate(const SegmentationModel& model, const Dataset& data, const EvalOptions& options) {
+namespace {
+
+EvalReport evaluate_masks(const std::function<cv::Mat(const cv::Mat&)>& predict, const Dataset& data,
+                          const EvalOptions& options) {
   EvalReport report;
   const int n = static_cast<int>(data.frames.size());
   const int pictures = options.pictures_dir.empty() ? 0 : std::min(options.pictures, n);
   for (int i = 0; i < n; ++i) {
     const FrameRecord& f = data.frames[i];
     const LoadedFrame frame = load_frame(f);
-    const cv::Mat pred = model.predict_mask(frame.rgb);
+    const cv::Mat pred = predict(frame.rgb);
     PixelCounts one;
     one.add(frame.mask, pred);
     const auto merge = [&one](PixelCounts& into) {
@@ -80,6 +84,22 @@ EvalReport evaluate(const SegmentationModel& model, const Dataset& data, const E
     }
   }
   return report;
+}
+
+}  // namespace
+
+EvalReport evaluate(const SegmentationModel& model, const Dataset& data, const EvalOptions& options) {
+  return evaluate_masks([&model](const cv::Mat& rgb) { return model.predict_mask(rgb); }, data, options);
+}
+
+EvalReport evaluate(perception::Segmenter& segmenter, const Dataset& data, const EvalOptions& options) {
+  return evaluate_masks(
+      [&segmenter](const cv::Mat& rgb) {
+        perception::Frame frame;
+        frame.rgb = rgb;
+        return segmenter.segment(frame);
+      },
+      data, options);
 }
 
 std::string format_report(const EvalReport& report) {

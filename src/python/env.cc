@@ -31,6 +31,11 @@ Env::Env(const std::string& scenario, const std::vector<std::string>& sets, int 
       original_(run_of(plan_, run)),
       run_(original_),
       cache_(nn::make_segmenter, 2, plan_.loaded) {
+  if (original_.params.controller.mode == "external") {
+    throw InputError(scenario + ": controller.mode: external is for lavender run and lavender.run; in an Env your code is " +
+                     "the controller (step's action)");
+  }
+  campaign::require_external_allowed(plan_, false);
   cache_.prepare({&original_});  // bad weights fail here, not at the first reset
 }
 

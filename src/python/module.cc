@@ -153,8 +153,9 @@ std::optional<control::Velocity> command_of(const std::optional<std::pair<double
 // run's settings ask for. Returns the results folder.
 std::string run_scenario(const std::string& scenario, const std::vector<std::string>& sets, int jobs,
                          const std::optional<std::string>& out, const std::optional<std::string>& shard, bool replace,
-                         bool resume, const std::string& command) {
+                         bool resume, const std::string& command, bool allow_external) {
   campaign::ScenarioRequest request;
+  request.allow_external = allow_external;
   request.scenario = scenario;
   request.sets = sets;
   if (out) request.out = *out;
@@ -196,12 +197,12 @@ PYBIND11_MODULE(_lavender, m) {
   m.def("run_scenario",
         [](const std::string& scenario, const std::vector<std::string>& sets, int jobs,
            const std::optional<std::string>& out, const std::optional<std::string>& shard, bool replace, bool resume,
-           const std::string& command) {
+           const std::string& command, bool allow_external) {
           py::gil_scoped_release released;
-          return python::run_scenario(scenario, sets, jobs, out, shard, replace, resume, command);
+          return python::run_scenario(scenario, sets, jobs, out, shard, replace, resume, command, allow_external);
         },
         py::arg("scenario"), py::arg("sets"), py::arg("jobs"), py::arg("out"), py::arg("shard"), py::arg("replace"),
-        py::arg("resume"), py::arg("command"));
+        py::arg("resume"), py::arg("command"), py::arg("allow_external") = false);
 
   py::class_<Env>(m, "Env")
       .def(py::init([](const std::string& scenario, const std::vector<std::string>& sets, int run) {

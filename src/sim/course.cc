@@ -42,6 +42,9 @@ void RowCourse::finish(RunResult& r) const {
 }
 
 std::unique_ptr<Course> make_course(const World& world, const RunPlan& plan, std::unique_ptr<Driver> row_driver) {
+  if (!row_driver && plan.params.controller.mode == "external") {
+    throw std::invalid_argument("controller.mode external: the run needs the driver of its process (external_driver.h)");
+  }
   if (!row_driver) row_driver = std::make_unique<RowFollowerDriver>(plan.params);
   if (plan.params.coverage) return make_coverage_course(world, plan, std::move(row_driver));
   return std::make_unique<RowCourse>(world, plan, std::move(row_driver));

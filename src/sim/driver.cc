@@ -10,7 +10,7 @@ RowFollowerDriver::RowFollowerDriver(const ScenarioParams& params)
       follower_(params_, camera_) {}
 
 control::Decision RowFollowerDriver::decide(const DriverInput& in) {
-  return follower_.step(in.mask, in.depth_m, in.odometry);
+  return follower_.step(in.mask, in.depth_m, in.odometry.pose);
 }
 
 void RowFollowerDriver::reset() { follower_ = control::RowFollower(params_, camera_); }

@@ -71,7 +71,8 @@ RunState start_run(std::shared_ptr<const World> world, const RunPlan& plan, std:
   run.ticks_per_frame_ = static_cast<std::int64_t>(std::llround(p.physics.rate_hz / p.loop.camera_rate_hz));
   // The oracle reads labels and the controller depth: nothing reads
   // colour, so the renderer skips shading, shadows and the colour readback.
-  run.outputs_ = p.perception.segmenter == "oracle" ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll;
+  const bool colour_read = p.perception.segmenter != "oracle" || (driver && driver->reads_colour());
+  run.outputs_ = colour_read ? render::RenderOutputs::kAll : render::RenderOutputs::kDepthLabels;
   run.physics_ = std::make_unique<physics::PhysicsWorld>(
       w.physics_scene ? w.physics_scene : physics::StaticScene::build(w.field), w.robot, p.physics, p.robot);
   run.course_ = make_course(w, plan, std::move(driver));
@@ -124,7 +125,7 @@ void with_driver_input(const RunState& run, const std::function<void(const Drive
                   .frame = run.frame_,
                   .mask = run.mask_,
                   .depth_m = depth,
-                  .odometry = run.odometry_.state().pose,
+                  .odometry = run.odometry_.state(),
                   .robot = run.robot(),
                   .in_force = run.in_force_});
 }
@@ -135,6 +136,11 @@ void decide(RunState& run) {
   {
     Stopwatch w(run.result_.timing.control_s);
     with_driver_input(run, [&](const DriverInput& in) { run.decision_ = run.course_->driver().decide(in); });
+  }
+  if (!run.decision_.debug.empty()) {
+    nlohmann::json data{{"frame", run.result_.timing.frames}};
+    for (const auto& [name, value] : run.decision_.debug) data[name] = value;
+    run.result_.events.push_back({run.t_s(), "external_debug", std::move(data)});
   }
   ++run.result_.timing.frames;
   run.commands_.push(run.tick_, physics::DriveCommand{run.decision_.command.v, run.decision_.command.omega});

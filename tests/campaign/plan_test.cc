@@ -13,6 +13,7 @@
 namespace lavender::campaign {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 const std::string kRoot = LAVENDER_SOURCE_DIR;
@@ -148,7 +149,8 @@ TEST_F(PlanTest, EveryDistinctUrdfIsLoadedBeforeAnyRun) {
 
 TEST_F(PlanTest, SegmentersThatRunCannotFeedAreRefused) {
   EXPECT_THAT(error("perception: {segmenter: mask}\n"),
-              HasSubstr("s.yaml: perception.segmenter: must be one of oracle, colour, nn for lavender run, got mask"));
+              AllOf(HasSubstr("s.yaml: perception.segmenter: must be one of oracle, colour, nn, torchscript"),
+                    HasSubstr(" for lavender run, got mask")));
   EXPECT_EQ(error("perception: {segmenter: oracle}\n"), "");
 }
 

@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
-# run_fuzz.sh BINARY SEED_CORPUS WORK SECONDS [LIBFUZZER_FLAGS...]
-# Runs one fuzz target for SECONDS on a copy of its seed corpus in WORK
-# (the source tree is never written), and prints the executions, the rate,
-# the corpus size and the findings. Exit status 0 only without a finding.
+# run_fuzz.sh BINARY SEED_CORPUS WORK SECONDS|runs=N [LIBFUZZER_FLAGS...]
+# Runs one fuzz target on a copy of its seed corpus in WORK (the source tree
+# is never written): every seed first, then new inputs, for SECONDS of
+# open-ended exploration (tools/fuzz.sh), or for exactly N executions from
+# a fixed seed (runs=N, CTest's way: the same inputs on every run, so a CI
+# run fails only on a real fault). Prints the executions, the rate, the
+# corpus size and the findings. Exit status 0 only without a finding.
 # A finding's input is kept in WORK/findings/ (crash-*, timeout-*, leak-*,
 # oom-*); add it to the seed corpus once it is fixed.
 set -euo pipefail
-binary=$1 seeds=$2 work=$3 seconds=$4
+binary=$1 seeds=$2 work=$3 budget=$4
 shift 4
+case "$budget" in
+  runs=*) limit=(-runs="${budget#runs=}" -seed=1) ;;
+  *) limit=(-max_total_time="$budget") ;;
+esac
 name=$(basename "$binary")
 rm -rf "$work"
 mkdir -p "$work/corpus" "$work/findings"
@@ -16,7 +23,7 @@ status=0
 start=$SECONDS
 # -timeout: an input that takes this long is a hang; -rss_limit_mb: libtorch's
 # arenas and a sanitized build need more than the default 2 GiB.
-"$binary" "$work/corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+"$binary" "$work/corpus" "${limit[@]}" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
   -artifact_prefix="$work/findings/" "$@" >"$work/log.txt" 2>&1 || status=$?
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -1)
 rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log.txt" | tail -1)

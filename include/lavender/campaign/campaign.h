@@ -90,6 +90,7 @@ struct ScenarioRequest {
   std::string out_option = "--out";          // how messages name `out` when it is given
   io::Existing existing = io::Existing::kRefuse;  // what to do with a folder that holds something
   nlohmann::json command;                    // what each result.json records as its command
+  bool allow_external = false;               // may start the programs it names (plan.h's require_external_allowed)
   CampaignOptions options;                   // resume follows `existing`
 };
 

@@ -38,7 +38,9 @@ struct Plan {
 // key for any bad value, unknown key, impossible combination, missing world,
 // corridor that does not exist, a segmenter `run` cannot feed (mask), or a
 // URDF that physics::load_urdf refuses (each distinct URDF is loaded once:
-// its values, meshes and wheels). The nn weights are the caller's to load.
+// its values, meshes and wheels). The nn weights and TorchScript models are
+// found here but are the caller's to load: its segmenter factory builds
+// (and so checks) them before any run (campaign.h's run_scenario).
 Plan make_plan(const std::filesystem::path& scenario_file, const std::vector<std::string>& cli_sets);
 // The same from scenario text: `name` stands for the file in messages and
 // in the inputs (hashed from the text), its stem is the plan's name when
@@ -49,6 +51,12 @@ Plan make_plan_from_text(const std::string& text, const std::string& name, const
 // The same from a parsed document (config/document.h), named by its source.
 Plan make_plan_from_document(const config::Document& document, const std::filesystem::path& folder,
                              const std::vector<std::string>& cli_sets = {});
+
+// A plan that starts programs (controller.mode or perception.segmenter
+// external) runs only when
+// `allowed` (lavender run --allow-external) or LAVENDER_ALLOW_EXTERNAL=1:
+// a scenario file is data. Throws InputError naming the key and command.
+void require_external_allowed(const Plan& plan, bool allowed);
 
 // What the reports need of the plan (outline.h).
 sim::PlanOutline outline_of(const Plan& plan);

@@ -2,7 +2,9 @@
 // which keeps the render Context, segmenters, robot models, plant meshes
 // and the last few fields from run to run, and its files written into the
 // run's folder. A run gives the same bytes whether its worker is fresh or
-// has run many others (tests/campaign/worker_test.cc).
+// has run many others (tests/campaign/worker_test.cc). With
+// controller.mode external, its runs' drivers are processes it starts and,
+// with keep: worker, keeps (sim/external_driver.h).
 //
 // Threading: one thread at a time (the render Context's rule).
 #pragma once
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "lavender/sim/external_driver.h"
 #include "lavender/sim/open_run.h"
 #include "lavender/sim/recorder.h"
 #include "lavender/sim/report.h"
@@ -55,8 +58,12 @@ class Worker {
 
   std::size_t fields_cached() const { return cache_.fields_cached(); }
 
+  // Ends the external processes it keeps (keep: worker), before it stops.
+  void close() { externals_.close_all(); }
+
  private:
   sim::RunCache cache_;
+  sim::ExternalControllers externals_;  // controller.mode: external
   sim::RecorderFactory make_recorders_;
 };
 

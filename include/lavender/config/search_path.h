@@ -44,6 +44,12 @@ std::filesystem::path find_path(const std::string& path, const std::filesystem::
 // data folders (so `lavender field worlds/smoke.yaml` works from anywhere).
 std::filesystem::path find_cli_path(const std::string& path, const std::string& context, const std::string& what);
 
+// The folder that holds the `lavender` Python package of this program (for
+// an external process's PYTHONPATH, docs/external.md): <build>/python from
+// a build folder, <prefix>/lib/python3.X/dist-packages when installed, the
+// module's own when this is the Python module. nullopt when there is none.
+std::optional<std::filesystem::path> python_package_folder();
+
 // The folder a file lives in, for looking up what it names ("." for a bare name).
 std::filesystem::path folder_of(const std::filesystem::path& file);
 

@@ -4,6 +4,8 @@
 
 #include <deque>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -33,9 +35,15 @@ struct Decision {
   std::vector<int> histogram;  // step 4's output, for pictures and logs
   cv::Mat depth_cut;           // step 3's output (0/1, CV_8U), for pictures
   std::optional<RowEstimate> row;  // robust mode: the corridor, once seen (cluster stays empty)
+  // A driver's own word on whether it sees the row (an external
+  // controller's reply); unset, the gap or corridor estimate says.
+  std::optional<bool> sees_row;
+  // A driver's own values for this frame, for events.jsonl (an external
+  // controller's debug values).
+  std::vector<std::pair<std::string, double>> debug;
 
   // The decision found where the row goes (a gap, or a corridor estimate).
-  bool row_seen() const { return cluster.has_value() || row.has_value(); }
+  bool row_seen() const { return sees_row ? *sees_row : (cluster.has_value() || row.has_value()); }
 };
 
 class RowController {

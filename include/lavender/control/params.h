@@ -3,9 +3,11 @@
 // follower's under `controller.robust.`.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "lavender/config/visit.h"
+#include "lavender/external/params.h"
 
 namespace lavender::control {
 
@@ -116,9 +118,16 @@ struct RobustParams {
   }
 };
 
+// controller.external: the process and what it receives by default.
+struct ExternalControllerParams : external::ProcessParams {
+  ExternalControllerParams() { inputs = {"mask", "depth", "odometry", "camera"}; }
+};
+
 struct ControllerParams {
   // paper: the paper's histogram controller, exactly (docs/controller.md#steps);
-  // robust: the row follower of robust.h, with the keys under `robust`.
+  // robust: the row follower of robust.h, with the keys under `robust`;
+  // external: a process of the user's, with the keys under `external`
+  // (docs/external.md; the drivers are sim's).
   std::string mode = "paper";
   // A column whose background share is strictly above this is cleared (paper: 97 %).
   double column_background_ratio = 0.97;
@@ -147,6 +156,8 @@ struct ControllerParams {
   // Commands above the Husky's 2 rad/s are limited by the drive.
   double omega_max = 3.0;
   RobustParams robust;
+  // Absent unless given, so that other runs' settings stay as they were.
+  std::optional<ExternalControllerParams> external;
 
   template <class V>
   void visit(V& v) {
@@ -157,9 +168,11 @@ struct ControllerParams {
     v("end_of_row_ratio", end_of_row_ratio, config::in_range(0, 1));
     v("v_max", v_max, config::non_negative());
     v("omega_max", omega_max, config::non_negative());
-    v("mode", mode, config::one_of({"paper", "robust"}));
+    v("mode", mode, config::one_of({"paper", "robust", "external"}));
     v("robust", robust);
+    v("external", external);
   }
+  void validate(const config::Checker& c) const;
 };
 
 }  // namespace lavender::control

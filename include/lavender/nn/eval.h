@@ -12,6 +12,7 @@
 
 #include "lavender/nn/dataset.h"
 #include "lavender/nn/model.h"
+#include "lavender/perception/segmenter.h"
 
 namespace lavender::nn {
 
@@ -39,6 +40,8 @@ struct EvalOptions {
 };
 
 EvalReport evaluate(const SegmentationModel& model, const Dataset& data, const EvalOptions& options = {});
+// The same for any segmenter that reads the frame's RGB (nn, torchscript, colour).
+EvalReport evaluate(perception::Segmenter& segmenter, const Dataset& data, const EvalOptions& options = {});
 
 // A plain-text table of the report, one row per group.
 std::string format_report(const EvalReport& report);

@@ -3,10 +3,13 @@
 // baseline's thresholds.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lavender/config/visit.h"
+#include "lavender/external/params.h"
+#include "lavender/perception/torchscript_params.h"
 
 namespace lavender::perception {
 
@@ -38,24 +41,43 @@ struct ColourParams {
 // found on the search path (config/search_path.h).
 inline constexpr const char* kShippedModel = "assets/models/lavender_small.pt";
 
+// perception.external: a segmenter process (docs/external.md). It gets the
+// colour frame by default, and is kept per worker: a mask depends on its
+// frame only.
+struct ExternalSegmenterParams : external::ProcessParams {
+  ExternalSegmenterParams() {
+    inputs = {"rgb"};
+    keep = "worker";
+  }
+};
+
 struct PerceptionParams {
   // mask: recorded masks (replay only; `lavender run` refuses it in planning);
   // oracle: the renderer's exact labels; colour: the HSV baseline; nn: the
-  // MobileNetV3 + LR-ASPP network.
+  // MobileNetV3 + LR-ASPP network; torchscript: any TorchScript model
+  // (perception.torchscript.*, docs/torchscript.md); external: a process of
+  // the user's (perception.external.*, docs/external.md).
   std::string segmenter = "nn";  // as in the paper
   int width = 224;   // the network's and the controller's input size
   int height = 224;
   std::string model;  // nn weights file; empty = kShippedModel
   ColourParams colour;
+  // Absent unless given, so that the settings of runs of other segmenters
+  // stay as they were.
+  std::optional<TorchScriptParams> torchscript;
+  std::optional<ExternalSegmenterParams> external;
 
   template <class V>
   void visit(V& v) {
-    v("segmenter", segmenter, config::one_of({"mask", "oracle", "colour", "nn"}));
+    v("segmenter", segmenter, config::one_of({"mask", "oracle", "colour", "nn", "torchscript", "external"}));
     v("width", width, config::int_in_range(8, 4096));
     v("height", height, config::int_in_range(8, 4096));
     v("model", model);
     v("colour", colour);
+    v("torchscript", torchscript);
+    v("external", external);
   }
+  void validate(const config::Checker& c) const;  // torchscript and external need their blocks
 };
 
 }  // namespace lavender::perception

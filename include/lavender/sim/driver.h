@@ -6,8 +6,9 @@
 //   RowFollowerDriver   the project's row followers (controller.mode: paper
 //                       or robust, control/row_follower.h)
 //   the headland driver a coverage run's turns (coverage.h)
-//   your own            any class below: a test's, a Python callback, a
-//                       process across a socket
+//   ExternalDriver      a process of the user's across a socket
+//                       (controller.mode: external, external_driver.h)
+//   your own            any class below: a test's, a Python callback
 //
 // A driver may keep state from frame to frame (the paper's column window,
 // the robust follower's line); reset() forgets it, as at a coverage run's
@@ -25,6 +26,7 @@
 #include "lavender/geometry/pose.h"
 #include "lavender/physics/world.h"
 #include "lavender/render/frame.h"
+#include "lavender/sim/odometry.h"
 #include "lavender/sim/scenario.h"
 
 namespace lavender::sim {
@@ -35,7 +37,7 @@ struct DriverInput {
   const render::RgbdFrame& frame;          // as rendered, at the camera's size
   const cv::Mat& mask;                     // CV_8U 0/1 crop mask at the perception size; empty when reads_mask() was false
   const cv::Mat& depth_m;                  // CV_32F metres at the perception size (nearest-neighbour resized)
-  const geometry::Pose2& odometry;         // wheel odometry: the base in the odom frame
+  const Odometry& odometry;                // wheel odometry: the base in the odom frame, its speeds
   const physics::RobotState& robot;        // the true state (what RTK-GNSS gives to centimetres)
   const physics::DriveCommand& in_force;   // the command the wheels follow now
 };
@@ -46,6 +48,9 @@ class Driver {
   // Whether decide() reads the crop mask this frame: when not, the perceive
   // stage skips the segmenter and the mask is empty.
   virtual bool reads_mask() const { return true; }
+  // Whether decide() reads the frame's colour: when not (and nothing else
+  // does), an oracle run renders no colour.
+  virtual bool reads_colour() const { return false; }
   // The frame's decision: its command goes to the wheels after the loop's
   // latency. Exceptions end the run as an error with their message.
   virtual control::Decision decide(const DriverInput& in) = 0;
