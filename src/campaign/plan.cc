@@ -124,8 +124,10 @@ std::filesystem::path base_folder(const config::Document& doc, const std::string
 }
 
 // An external process's program, found as a shell finds it: a first word
-// with a '/' from `base`, one without on this process's PATH; it must be
-// an executable file. It runs in the scenario's folder (docs/external.md).
+// with a '/' from `base` (the scenario's folder, or the working folder for
+// a command given with --set), one without on this process's PATH; it
+// must be an executable file. It runs in the scenario's folder, where its
+// arguments' relative paths start (docs/external.md).
 void find_command(external::ProcessParams& e, const std::string& context, const std::filesystem::path& base,
                   const std::filesystem::path& scenario_dir) {
   namespace fs = std::filesystem;

@@ -10,11 +10,7 @@ namespace wire = external::wire;
 
 namespace {
 
-std::vector<std::uint32_t> dims_of(const cv::Mat& m) {
-  std::vector<std::uint32_t> d{static_cast<std::uint32_t>(m.rows), static_cast<std::uint32_t>(m.cols)};
-  if (m.channels() > 1) d.push_back(static_cast<std::uint32_t>(m.channels()));
-  return d;
-}
+std::vector<std::uint32_t> dims_of(const cv::Mat& m) { return wire::image_dims(m.rows, m.cols, m.channels()); }
 
 std::string dims_text(const std::vector<std::uint32_t>& dims) {
   std::string out = "(";
@@ -28,8 +24,7 @@ ExternalSegmenter::ExternalSegmenter(ExternalSegmenterParams params, int percept
     : params_(std::move(params)), perception_width_(perception_width), perception_height_(perception_height) {}
 
 void ExternalSegmenter::start(const cv::Size& frame_size) {
-  peer_ = std::make_unique<external::Peer>(
-      external::ChildSpec{params_.command, params_.folder, external::clean_environment(params_.env), "the external segmenter"});
+  peer_ = std::make_unique<external::Peer>(external::child_spec(params_, "the external segmenter"));
   size_ = frame_size;
   frames_ = 0;
   std::string inputs;
@@ -44,10 +39,7 @@ void ExternalSegmenter::start(const cv::Size& frame_size) {
       .add("height", std::int64_t{frame_size.height})
       .add("perception_width", std::int64_t{perception_width_})
       .add("perception_height", std::int64_t{perception_height_});
-  const wire::Message ready = peer_->exchange(hello, wire::Type::kReady, params_.start_timeout_s);
-  const wire::Field* version = ready.find("protocol");
-  const auto* number = version ? std::get_if<std::int64_t>(&version->value) : nullptr;
-  if (!number || *number != wire::kVersion) peer_->fail("its ready message must carry protocol (i) 1");
+  peer_->greet(hello, params_.start_timeout_s);
 }
 
 cv::Mat ExternalSegmenter::segment(const Frame& frame) {

@@ -31,17 +31,9 @@ const void* continuous(const cv::Mat& m, const char* what) {
   return m.data;
 }
 
-std::vector<std::uint32_t> dims_of(const cv::Mat& m) {
-  std::vector<std::uint32_t> d{static_cast<std::uint32_t>(m.rows), static_cast<std::uint32_t>(m.cols)};
-  if (m.channels() > 1) d.push_back(static_cast<std::uint32_t>(m.channels()));
-  return d;
-}
+std::vector<std::uint32_t> dims_of(const cv::Mat& m) { return wire::image_dims(m.rows, m.cols, m.channels()); }
 
 }  // namespace
-
-external::ChildSpec child_spec(const ProcessParams& params, const std::string& what) {
-  return {params.command, params.folder, external::clean_environment(params.env), what};
-}
 
 struct ExternalControllers::Session {
   ProcessParams params;
@@ -156,7 +148,7 @@ std::unique_ptr<Driver> ExternalControllers::driver_for(const RunPlan& plan) {
     if (!session) {
       session = std::make_shared<Session>();
       session->params = e;
-      session->peer = std::make_unique<Peer>(child_spec(e, "the external controller"));
+      session->peer = std::make_unique<Peer>(external::child_spec(e, "the external controller"));
       if (slot) *slot = session;
     }
     session->frames = 0;
@@ -174,10 +166,7 @@ std::unique_ptr<Driver> ExternalControllers::driver_for(const RunPlan& plan) {
           .add_array("base_from_camera", wire::DType::kF64, {4, 4}, base_from_camera)
           .add("depth_max_m", p.camera.depth_max_m);
     }
-    const wire::Message ready = session->peer->exchange(hello, wire::Type::kReady, e.start_timeout_s);
-    const wire::Field* version = ready.find("protocol");
-    const auto* number = version ? std::get_if<std::int64_t>(&version->value) : nullptr;
-    if (!number || *number != wire::kVersion) session->peer->fail("its ready message must carry protocol (i) 1");
+    session->peer->greet(hello, e.start_timeout_s);
   } catch (const Fault&) {
     if (slot) slot->reset();
     throw;

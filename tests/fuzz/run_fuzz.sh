@@ -11,8 +11,15 @@
 set -euo pipefail
 binary=$1 seeds=$2 work=$3 budget=$4
 shift 4
+# A fixed number of runs is the same inputs every time only without what
+# varies between processes: libFuzzer's timed reload of the corpus, and the
+# addresses (ASan's and the loaders' pointer comparisons feed the mutator),
+# which setarch -R fixes where the system allows it.
+launcher=()
 case "$budget" in
-  runs=*) limit=(-runs="${budget#runs=}" -seed=1) ;;
+  runs=*)
+    limit=(-runs="${budget#runs=}" -seed=1 -reload=0)
+    if setarch -R true 2>/dev/null; then launcher=(setarch -R); fi ;;
   *) limit=(-max_total_time="$budget") ;;
 esac
 name=$(basename "$binary")
@@ -23,7 +30,7 @@ status=0
 start=$SECONDS
 # -timeout: an input that takes this long is a hang; -rss_limit_mb: libtorch's
 # arenas and a sanitized build need more than the default 2 GiB.
-"$binary" "$work/corpus" "${limit[@]}" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+"${launcher[@]}" "$binary" "$work/corpus" "${limit[@]}" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
   -artifact_prefix="$work/findings/" "$@" >"$work/log.txt" 2>&1 || status=$?
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -1)
 rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log.txt" | tail -1)

@@ -31,9 +31,6 @@
 
 namespace lavender::sim {
 
-// The argv, folder and environment of a process the settings name.
-external::ChildSpec child_spec(const external::ProcessParams& params, const std::string& what);
-
 class ExternalControllers {
  public:
   ExternalControllers();
