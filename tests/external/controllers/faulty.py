@@ -10,6 +10,10 @@ controller (0.3, 0) until frame FRAME (default 2), then does MODE:
   nan           answers v = NaN
   bad_ready     (at hello) answers ready without a protocol field
   slow_start    (at hello) sleeps 60 s before ready
+As a segmenter (hello's role), it answers masks of the frame's size and
+then does MODE:
+  mask_size     a mask of 2 x 2
+  mask_values   a mask holding a 7
 MARKER is ignored: the tests look for it among running processes.
 """
 
@@ -20,7 +24,9 @@ import socket
 import sys
 import time
 
-from lavender.external import COMMAND, FRAME, HELLO, READY, pack_message, read_message
+import numpy as np
+
+from lavender.external import COMMAND, FRAME, HELLO, MASK, READY, pack_message, read_message
 
 mode = sys.argv[1]
 at = int(sys.argv[2]) if len(sys.argv) > 2 else 2
@@ -33,6 +39,8 @@ while True:
         sys.exit(0)
     kind, seq, fields = msg
     if kind == HELLO:
+        size = (fields["height"], fields["width"])
+        segmenter = fields["role"] == "segmenter"
         if mode == "bad_ready":
             sock.sendall(pack_message(READY, 0, [("name", "faulty")]))
         elif mode == "slow_start":
@@ -41,6 +49,14 @@ while True:
             sock.sendall(pack_message(READY, 0, [("protocol", 1)]))
         continue
     if kind != FRAME:
+        continue
+    if segmenter:
+        mask = np.zeros(size, np.uint8)
+        if seq >= at and mode == "mask_size":
+            mask = np.zeros((2, 2), np.uint8)
+        elif seq >= at and mode == "mask_values":
+            mask[0, 0] = 7
+        sock.sendall(pack_message(MASK, seq, [("mask", mask)]))
         continue
     if seq < at:
         sock.sendall(pack_message(COMMAND, seq, [("v", 0.3), ("omega", 0.0)]))
