@@ -10,6 +10,7 @@
 #include "lavender/config/visit.h"
 #include "lavender/io/files.h"
 #include "lavender/nn/eval.h"
+#include "lavender/external/params.h"
 #include "lavender/nn/segmenters.h"
 #include "lavender/perception/params.h"
 
@@ -26,7 +27,7 @@ struct EvalConfig {
   }
 };
 
-// The torchscript or colour segmenter from --segmenter, --model and --set,
+// The torchscript, colour or external segmenter from --segmenter, --model and --set,
 // checked (the model loaded and its contract checked) before any work.
 std::unique_ptr<perception::Segmenter> other_segmenter(const Args& args, const std::string& segmenter) {
   config::Document doc = config::from_string("{}", "(defaults)");
@@ -36,7 +37,16 @@ std::unique_ptr<perception::Segmenter> other_segmenter(const Args& args, const s
     config::apply_override(doc, "perception.torchscript.model=" + *model, "--model");
   }
   config::apply_overrides(doc, args.values("--set"));
-  return nn::make_segmenter(config::read_document<EvalConfig>(doc).perception);
+  perception::PerceptionParams params = config::read_document<EvalConfig>(doc).perception;
+  if (segmenter == "external") {
+    if (!params.external) throw InputError("--set: perception.external.command must name the segmenter's program");
+    if (!external::allowed(args.flag("--allow-external"))) {
+      throw InputError("perception.external.command: starts " + config::describe(params.external->command) + "; " +
+                       external::kNotAllowed);
+    }
+    external::find_command(*params.external, "--set perception.external.command", ".", ".");
+  }
+  return nn::make_segmenter(params);
 }
 
 }  // namespace
@@ -46,12 +56,14 @@ int cmd_eval_seg(const Argv& argv) {
       ArgParser("eval-seg",
                 "Scores a segmentation model on a dataset folder: IoU, precision and recall of\n"
                 "the crop class, pooled over all pixels, overall and per condition of index.jsonl.")
-          .option("--segmenter", "nn|torchscript|colour", "what makes the masks (default nn)")
+          .option("--segmenter", "nn|torchscript|colour|external", "what makes the masks (default nn; external: a process\n"
+                  "      of yours, --set 'perception.external={command: [...]}', docs/external.md)")
           .option("--model", "MODEL",
                   "nn: weights file written by lavender train; torchscript: a TorchScript file\n"
                   "      (perception.torchscript.model); required for both")
           .repeated("--set", "KEY=VALUE",
-                    "a perception key for torchscript or colour, e.g. perception.torchscript.output=probability")
+                    "a perception key for torchscript, colour or external, e.g. perception.torchscript.output=probability")
+          .flag("--allow-external", "let --segmenter external start its program (or LAVENDER_ALLOW_EXTERNAL=1)")
           .option("--data", "DIR", "dataset folder (required)")
           .option("--out", "DIR", "write report.txt and side-by-side pictures (RGB | truth | prediction) there")
           .option("--pictures", "N", "number of pictures with --out (default 6)")
@@ -60,12 +72,12 @@ int cmd_eval_seg(const Argv& argv) {
           .parse(argv);
   if (!args) return kExitOk;
   const std::string segmenter = args->value_or("--segmenter", "nn");
-  if (segmenter != "nn" && segmenter != "torchscript" && segmenter != "colour") {
-    throw InputError("--segmenter: must be one of nn, torchscript, colour, got " + segmenter);
+  if (segmenter != "nn" && segmenter != "torchscript" && segmenter != "colour" && segmenter != "external") {
+    throw InputError("--segmenter: must be one of nn, torchscript, colour, external, got " + segmenter);
   }
   const auto model_file = args->value("--model");
   const auto data_dir = args->value("--data");
-  if (!model_file && segmenter != "colour") {
+  if (!model_file && segmenter != "colour" && segmenter != "external") {
     throw InputError("lavender eval-seg: --model MODEL is required for --segmenter " + segmenter);
   }
   if (segmenter == "nn" && !args->values("--set").empty()) {
@@ -103,7 +115,7 @@ int cmd_eval_seg(const Argv& argv) {
   const nn::EvalReport report = model ? nn::evaluate(*model, data, options) : nn::evaluate(*other, data, options);
   const std::string what = model         ? "model " + *model_file + " (" + model->config().arch + ")"
                            : model_file  ? "torchscript model " + *model_file
-                                         : std::string("colour segmenter");
+                                         : segmenter + " segmenter";
   const std::string table = what + " on " + *data_dir + "\n" + nn::format_report(report);
   std::cout << table;
   if (!options.pictures_dir.empty()) io::write_file_atomic(options.pictures_dir / "report.txt", table);

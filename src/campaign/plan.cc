@@ -5,9 +5,6 @@
 #include <cstdio>
 #include <map>
 #include <set>
-#include <sstream>
-
-#include <unistd.h>
 
 #include "lavender/common/error.h"
 #include "lavender/config/search_path.h"
@@ -123,39 +120,6 @@ std::filesystem::path base_folder(const config::Document& doc, const std::string
   return doc.origin_of(key) == "--set" ? std::filesystem::path(".") : scenario_dir;
 }
 
-// An external process's program, found as a shell finds it: a first word
-// with a '/' from `base` (the scenario's folder, or the working folder for
-// a command given with --set), one without on this process's PATH; it
-// must be an executable file. It runs in the scenario's folder, where its
-// arguments' relative paths start (docs/external.md).
-void find_command(external::ProcessParams& e, const std::string& context, const std::filesystem::path& base,
-                  const std::filesystem::path& scenario_dir) {
-  namespace fs = std::filesystem;
-  const std::string program = e.command.at(0);
-  std::vector<fs::path> candidates;
-  if (program.find('/') != std::string::npos) {
-    candidates.push_back(fs::path(program).is_absolute() ? fs::path(program) : base / program);
-  } else {
-    const char* path = std::getenv("PATH");
-    std::stringstream in(path ? path : "/usr/local/bin:/usr/bin:/bin");
-    for (std::string dir; std::getline(in, dir, ':');) candidates.push_back(fs::path(dir.empty() ? "." : dir) / program);
-  }
-  std::string searched;
-  for (const fs::path& c : candidates) {
-    std::error_code ec;
-    searched += (searched.empty() ? "" : ", ") + c.string();
-    if (!fs::is_regular_file(c, ec)) continue;
-    if (::access(c.c_str(), X_OK) != 0) {
-      throw InputError(context + ": " + c.string() + " is not executable (chmod +x it, or name its interpreter first: " +
-                       "[python3, " + program + "]), got " + config::describe(e.command));
-    }
-    e.command[0] = fs::absolute(c).lexically_normal().string();
-    e.folder = fs::absolute(scenario_dir).lexically_normal().string();
-    return;
-  }
-  throw InputError(context + ": no such program, got " + config::describe(e.command) + " (searched: " + searched + ")");
-}
-
 // Finds the files a run reads (config/search_path.h) and puts the paths found
 // into its parameters; config_used keeps them as written.
 void find_run_files(ScenarioParams& p, const config::Document& doc, const std::filesystem::path& scenario_dir) {
@@ -165,11 +129,11 @@ void find_run_files(ScenarioParams& p, const config::Document& doc, const std::f
   find(p.world.file, "world.file", "world file");
   find(p.robot.urdf, "robot.urdf", "URDF file");
   if (p.controller.mode == "external") {
-    find_command(*p.controller.external, doc.origin_of("controller.external.command") + ": controller.external.command",
+    external::find_command(*p.controller.external, doc.origin_of("controller.external.command") + ": controller.external.command",
                  base_folder(doc, "controller.external.command", scenario_dir), scenario_dir);
   }
   if (p.perception.segmenter == "external") {
-    find_command(*p.perception.external, doc.origin_of("perception.external.command") + ": perception.external.command",
+    external::find_command(*p.perception.external, doc.origin_of("perception.external.command") + ": perception.external.command",
                  base_folder(doc, "perception.external.command", scenario_dir), scenario_dir);
   }
   if (p.perception.segmenter == "nn") {
@@ -430,14 +394,12 @@ Plan plan_from(config::Document base, const ScenarioSource& source, const std::v
 }  // namespace
 
 void require_external_allowed(const Plan& plan, bool allowed) {
-  if (allowed) return;
-  if (const char* env = std::getenv("LAVENDER_ALLOW_EXTERNAL"); env != nullptr && std::string(env) == "1") return;
+  if (external::allowed(allowed)) return;
   for (const Variant& v : plan.variants) {
     for (const RunPlan& r : v.runs) {
       const auto refuse = [&](const std::string& key, const std::vector<std::string>& command) {
         throw InputError((plan.file.empty() ? plan.name : plan.file.string()) + ": " + key + ": the scenario starts the program " +
-                         config::describe(command) + "; a scenario runs programs only when told to: pass --allow-external " +
-                         "(or set LAVENDER_ALLOW_EXTERNAL=1)");
+                         config::describe(command) + "; " + external::kNotAllowed);
       };
       if (r.params.controller.mode == "external") {
         refuse("controller.external.command", r.config_used["controller"]["external"]["command"].get<std::vector<std::string>>());
