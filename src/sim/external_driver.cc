@@ -153,14 +153,12 @@ std::unique_ptr<Driver> ExternalControllers::driver_for(const RunPlan& plan) {
     }
     session->frames = 0;
     session->in_run = true;
-    // The camera's calibration at its frame size, when asked for.
     wire::Outgoing hello = hello_for(plan);
+    // The camera's calibration at its frame size, when asked for.
     const control::CameraGeometry camera = controller_camera(p.camera, p.camera.width, p.camera.height);
-    const Eigen::Matrix4d pose = camera.base_from_camera.matrix();
     double base_from_camera[16];
-    for (int r = 0; r < 4; ++r) {
-      for (int c = 0; c < 4; ++c) base_from_camera[r * 4 + c] = pose(r, c);
-    }
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> pose(base_from_camera);
+    pose = camera.base_from_camera.matrix();
     if (e.receives("camera")) {
       hello.add("fx", camera.fx).add("fy", camera.fy).add("cx", camera.cx).add("cy", camera.cy)
           .add_array("base_from_camera", wire::DType::kF64, {4, 4}, base_from_camera)

@@ -13,7 +13,6 @@
 namespace lavender::campaign {
 namespace {
 
-using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 const std::string kRoot = LAVENDER_SOURCE_DIR;
@@ -149,8 +148,8 @@ TEST_F(PlanTest, EveryDistinctUrdfIsLoadedBeforeAnyRun) {
 
 TEST_F(PlanTest, SegmentersThatRunCannotFeedAreRefused) {
   EXPECT_THAT(error("perception: {segmenter: mask}\n"),
-              AllOf(HasSubstr("s.yaml: perception.segmenter: must be one of oracle, colour, nn, torchscript"),
-                    HasSubstr(" for lavender run, got mask")));
+              HasSubstr("s.yaml: perception.segmenter: must be one of oracle, colour, nn, torchscript, external for "
+                        "lavender run, got mask"));
   EXPECT_EQ(error("perception: {segmenter: oracle}\n"), "");
 }
 

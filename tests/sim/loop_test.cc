@@ -121,7 +121,7 @@ TEST(Loop, BadScenariosExitWithStatusTwoBeforeAnyRun) {
   expect_bad(base + "runs: {list: [{seed: 1, set: [controller.window=0]}]}\n", "",
              "runs.list[0].set: controller.window: must be an integer >= 1, got 0");
   expect_bad(base + "perception: {segmenter: mask}\n", "",
-             "s.yaml: perception.segmenter: must be one of oracle, colour, nn, torchscript");
+             "s.yaml: perception.segmenter: must be one of oracle, colour, nn, torchscript, external for lavender run, got mask");
   expect_bad("", "", "s.yaml: the file is empty");
   expect_bad("# only a comment\n", "", "s.yaml: the file is empty");
   expect_bad("- a list\n", "", "s.yaml: the top level must be a map of keys");
