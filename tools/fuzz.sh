@@ -11,7 +11,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${LAVENDER_JOBS:-$(nproc)}
 launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=1  # clones in other folders share the cache (tools/build.sh)
+fi
 
 if [ ! -f build-fuzz/CMakeCache.txt ]; then
   # -O1 with assertions on (no NDEBUG): Eigen's and the project's checks stay armed.

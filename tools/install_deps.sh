@@ -29,6 +29,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-pytest
   libbenchmark-dev                   # benchmarks
   clang libclang-rt-14-dev           # fuzz targets: clang 14 with libFuzzer, ASan and UBSan (tools/fuzz.sh)
+  ccache                             # compiles again only what changed, across clones too (tools/build.sh)
   # Slurm and munge for tools/slurm_submit.sh and the one-node cluster test
   # (tests/cluster, label cluster), which starts its own daemons. Under
   # systemd the packages start munge's service too (slurmd's and slurmctld's

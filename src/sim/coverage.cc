@@ -95,8 +95,9 @@ class HeadlandPort final : public Driver {
 
 class CoverageCourse final : public Course {
  public:
-  CoverageCourse(const World& world, const RunPlan& plan, std::unique_ptr<Driver> row_driver)
+  CoverageCourse(const World& world, const RunPlan& plan, std::unique_ptr<Driver> row_driver, Supervisor& supervisor)
       : field_(world.field),
+        supervisor_(supervisor),
         params_(*plan.params.coverage),
         monitor_params_(plan.params.monitors),
         rmse_spacing_m_(plan.params.loop.rmse_spacing_m),
@@ -135,8 +136,13 @@ class CoverageCourse final : public Course {
       phase_ = MissionPhase::kRow;
     }
     if (!row_verdict) return std::nullopt;
+    if (supervisor_.takes(*row_verdict)) {
+      // The robot goes back on the line: the corridor's monitors start afresh (the time limit is the run's).
+      monitors_ = Monitors(monitor_params_, row_length_m_, monitors_.limit_ticks(), r.t_s);
+      return std::nullopt;
+    }
     const MissionPhase where = phase_;
-    close_leg(row_verdict->outcome, where, r.t_s, so_far.trajectory);
+    close_leg(row_verdict->outcome, where, r.t_s, so_far);
     if (row_verdict->outcome != Outcome::kSuccess) {
       result_.failed_phase = phase_name(where);
       if (row_verdict->check == Check::kCollision) ++result_.collisions;
@@ -204,17 +210,17 @@ class CoverageCourse final : public Course {
   }
 
   // The current leg's result from its samples since it opened.
-  void close_leg(Outcome outcome, MissionPhase phase, double t_s, const std::vector<Sample>& trajectory) {
+  void close_leg(Outcome outcome, MissionPhase phase, double t_s, const RunResult& so_far) {
     CorridorResult& c = result_.corridors.back();
     c.outcome = outcome;
     c.success = outcome == Outcome::kSuccess;
     c.reason = outcome_name(outcome);
     c.phase = phase_name(phase);
     c.t_end_s = t_s;
-    const std::vector<Sample> samples(trajectory.begin() + static_cast<std::ptrdiff_t>(leg_first_sample_),
-                                      trajectory.end());
-    compute_rmse(samples, c.length_m, rmse_spacing_m_, c.metrics);
-    c.metrics.path_m = path_length_in_row(samples, c.length_m);
+    const std::span<const Sample> samples = std::span(so_far.trajectory).subspan(leg_first_sample_);
+    const std::vector<std::size_t> stretches = stretch_starts(so_far, leg_first_sample_, so_far.trajectory.size());
+    compute_rmse(samples, stretches, c.length_m, rmse_spacing_m_, c.metrics);
+    c.metrics.path_m = path_length_in_row(samples, c.length_m, stretches);
     if (c.success) ++result_.corridors_completed;
   }
 
@@ -227,7 +233,7 @@ class CoverageCourse final : public Course {
     if (v.check == Check::kCollision) ++result_.collisions;
     ++leg_;
     open_leg(r.t_s, turn_time, &robot, so_far.trajectory.size());
-    close_leg(v.outcome, phase_, r.t_s, so_far.trajectory);
+    close_leg(v.outcome, phase_, r.t_s, so_far);
     return v;
   }
 
@@ -296,6 +302,7 @@ class CoverageCourse final : public Course {
   }
 
   const field::Field& field_;  // the world's: the run's state holds the world
+  Supervisor& supervisor_;     // the run's
   mission::CoverageParams params_;
   MonitorParams monitor_params_;
   double rmse_spacing_m_;
@@ -316,8 +323,8 @@ class CoverageCourse final : public Course {
 }  // namespace
 
 std::unique_ptr<Course> make_coverage_course(const World& world, const RunPlan& plan,
-                                             std::unique_ptr<Driver> row_driver) {
-  return std::make_unique<CoverageCourse>(world, plan, std::move(row_driver));
+                                             std::unique_ptr<Driver> row_driver, Supervisor& supervisor) {
+  return std::make_unique<CoverageCourse>(world, plan, std::move(row_driver), supervisor);
 }
 
 }  // namespace lavender::sim

@@ -10,7 +10,7 @@ geometry::Projection locate(const geometry::Polyline2& centerline, const Eigen::
   return centerline.project(base_xy);
 }
 
-void compute_rmse(const std::vector<Sample>& trajectory, double row_length_m, double spacing_m, Metrics& out) {
+void compute_rmse(std::span<const Sample> trajectory, double row_length_m, double spacing_m, Metrics& out) {
   out.rmse_spacing_m = spacing_m;
   out.rmse_m = std::numeric_limits<double>::quiet_NaN();  // until a sample is taken
   out.rmse_samples = 0;
@@ -48,11 +48,66 @@ void compute_rmse(const std::vector<Sample>& trajectory, double row_length_m, do
   out.rmse_m = std::sqrt(sum_sq / out.rmse_samples);
 }
 
-double path_length_in_row(const std::vector<Sample>& trajectory, double row_length_m) {
+namespace {
+
+// Calls f(first, end) for each stretch of [0, size): split at `starts`.
+template <class F>
+void for_each_stretch(std::size_t size, std::span<const std::size_t> starts, F&& f) {
+  std::size_t first = 0;
+  for (std::size_t start : starts) {
+    if (start <= first || start >= size) continue;
+    f(first, start);
+    first = start;
+  }
+  f(first, size);
+}
+
+}  // namespace
+
+void compute_rmse(std::span<const Sample> trajectory, std::span<const std::size_t> stretch_starts,
+                  double row_length_m, double spacing_m, Metrics& out) {
+  if (stretch_starts.empty()) return compute_rmse(trajectory, row_length_m, spacing_m, out);
+  Metrics pooled;
+  pooled.rmse_spacing_m = spacing_m;
+  double sum_sq = 0;
+  bool first_stretch = true;
+  for_each_stretch(trajectory.size(), stretch_starts, [&](std::size_t first, std::size_t end) {
+    Metrics m;
+    compute_rmse(trajectory.subspan(first, end - first), row_length_m, spacing_m, m);
+    if (first_stretch) pooled.s_start_m = m.s_start_m;
+    first_stretch = false;
+    pooled.s_end_m = std::max(pooled.s_end_m, m.s_end_m);
+    pooled.max_abs_lateral_m = std::max(pooled.max_abs_lateral_m, m.max_abs_lateral_m);
+    if (m.rmse_samples > 0) sum_sq += m.rmse_m * m.rmse_m * m.rmse_samples;
+    pooled.rmse_samples += m.rmse_samples;
+  });
+  pooled.rmse_m = pooled.rmse_samples > 0 ? std::sqrt(sum_sq / pooled.rmse_samples) : std::numeric_limits<double>::quiet_NaN();
+  out.rmse_m = pooled.rmse_m;
+  out.rmse_spacing_m = spacing_m;
+  out.rmse_samples = pooled.rmse_samples;
+  out.s_start_m = pooled.s_start_m;
+  out.s_end_m = pooled.s_end_m;
+  out.max_abs_lateral_m = pooled.max_abs_lateral_m;
+}
+
+std::vector<std::size_t> stretch_starts(const RunResult& result, std::size_t first, std::size_t end) {
+  std::vector<std::size_t> out;
+  if (!result.supervisor) return out;
+  for (const Intervention& i : result.supervisor->interventions) {
+    if (i.sample > first && i.sample < end) out.push_back(i.sample - first);
+  }
+  return out;
+}
+
+double path_length_in_row(std::span<const Sample> trajectory, double row_length_m,
+                          std::span<const std::size_t> stretch_starts) {
   double total = 0;
   const auto inside = [row_length_m](const Sample& p) { return p.s_m >= 0 && p.s_m <= row_length_m; };
+  const auto jump_into = [&](std::size_t i) {
+    return std::find(stretch_starts.begin(), stretch_starts.end(), i) != stretch_starts.end();
+  };
   for (std::size_t i = 1; i < trajectory.size(); ++i) {
-    if (inside(trajectory[i - 1]) && inside(trajectory[i])) {
+    if (inside(trajectory[i - 1]) && inside(trajectory[i]) && !jump_into(i)) {
       total += std::hypot(trajectory[i].pose.x - trajectory[i - 1].pose.x, trajectory[i].pose.y - trajectory[i - 1].pose.y);
     }
   }

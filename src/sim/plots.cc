@@ -38,6 +38,15 @@ const field::Row* find_row(const field::Field& f, int index) {
   return nullptr;
 }
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Whether the supervisor put the robot back just before sample i.
+bool starts_stretch(const RunResult& r, std::size_t i) {
+  if (!r.supervisor) return false;
+  const auto& all = r.supervisor->interventions;
+  return std::any_of(all.begin(), all.end(), [i](const Intervention& v) { return v.sample == i; });
+}
+
 // Where an event happened on the ground: its own "position", else the
 // robot's position at the event's time.
 std::optional<Eigen::Vector2d> event_xy(const Event& e, const std::vector<Sample>& traj) {
@@ -94,11 +103,7 @@ cv::Mat field_panel(const field::Field& field, const RunResult& r) {
     px.push_back(p.position.x()), py.push_back(p.position.y()), cr.push_back(p.canopy_radius_m);
     reach = std::max(reach, p.canopy_radius_m);
   }
-  std::vector<double> tx, ty;
-  for (const auto& s : r.trajectory) {
-    tx.push_back(s.position.x()), ty.push_back(s.position.y());
-    take(s.position.x(), s.position.y());
-  }
+  for (const auto& s : r.trajectory) take(s.position.x(), s.position.y());
   if (ylo > yhi) ylo = -1, yhi = 1;
   xlo -= 0.3, xhi += 0.3, ylo -= reach + 0.05, yhi += reach + 0.05;
 
@@ -126,27 +131,37 @@ cv::Mat field_panel(const field::Field& field, const RunResult& r) {
     for (const auto& p : corridor->centerline.points()) lx.push_back(p.x()), ly.push_back(p.y());
     plot.line(lx, ly, {io::colour::kBlue, 2, false}, "centerline");
   }
+  // The path, broken where the supervisor carried the robot on.
+  std::vector<double> tx, ty;
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    if (starts_stretch(r, i)) tx.push_back(kNaN), ty.push_back(kNaN);
+    tx.push_back(r.trajectory[i].position.x()), ty.push_back(r.trajectory[i].position.y());
+  }
   plot.line(tx, ty, {io::colour::kGold, 2, false}, "robot path");
 
   std::vector<double> bx, by, kx, ky, hx, hy, hr;
   for (const auto& e : r.events) {
+    if (e.type == "damage" && e.data.is_object() && e.data.contains("index") && e.data["index"].is_number_integer()) {
+      const auto i = e.data["index"].get<long long>();
+      if (i >= 0 && i < static_cast<long long>(field.plants.size())) {
+        const auto& p = field.plants[static_cast<std::size_t>(i)];
+        hx.push_back(p.position.x()), hy.push_back(p.position.y()), hr.push_back(std::max(p.core_radius_m, 0.03));
+      }
+    }
     if (e.type != "brush" && e.type != "collision") continue;
     const auto at = event_xy(e, r.trajectory);
     if (!at) continue;
     (e.type == "brush" ? bx : kx).push_back(at->x());
     (e.type == "brush" ? by : ky).push_back(at->y());
-    if (e.type == "collision" && e.data.is_object() && e.data.contains("instance") &&
-        e.data["instance"].is_number_integer()) {
-      const auto i = e.data["instance"].get<long long>();
-      if (i >= 0 && i < static_cast<long long>(field.plants.size())) {
-        const auto& p = field.plants[i];
-        hx.push_back(p.position.x()), hy.push_back(p.position.y()), hr.push_back(std::max(p.core_radius_m, 0.03));
-      }
-    }
   }
   if (!bx.empty()) plot.scatter(bx, by, io::colour::kOrange, 3, "brushes");
-  if (!hx.empty()) plot.circles(hx, hy, hr, io::colour::kRed, 0.9);
+  if (!hx.empty()) plot.circles(hx, hy, hr, io::colour::kRed, 1.0, "damaged plants");
   if (!kx.empty()) plot.scatter(kx, ky, io::colour::kRed, 6, "collisions");
+  if (r.supervisor && !r.supervisor->interventions.empty()) {
+    std::vector<double> ix, iy;
+    for (const Intervention& i : r.supervisor->interventions) ix.push_back(i.x), iy.push_back(i.y);
+    plot.scatter(ix, iy, io::colour::kPurple, 7, "interventions (" + std::to_string(ix.size()) + ")");
+  }
   if (!r.trajectory.empty()) {
     const auto& a = r.trajectory.front().position;
     const auto& b = r.trajectory.back().position;
@@ -156,7 +171,6 @@ cv::Mat field_panel(const field::Field& field, const RunResult& r) {
   return plot.render();
 }
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A sample the row follower drove (all of a single-row run's).
 bool in_corridor(const Sample& s) { return s.phase == MissionPhase::kRow || s.phase == MissionPhase::kEntry; }
@@ -181,9 +195,12 @@ io::Plot lateral_plot(const std::vector<const RunResult*>& runs, int height, boo
       .hline(0, {io::colour::kBlue, 1, false});
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::vector<double> s, e;
-    for (const auto& q : runs[i]->trajectory) {
+    const std::vector<Sample>& trajectory = runs[i]->trajectory;
+    for (std::size_t k = 0; k < trajectory.size(); ++k) {
+      const Sample& q = trajectory[k];
       if (!in_corridor(q)) continue;
-      if (!s.empty() && q.leg != last_leg) s.push_back(kNaN), e.push_back(kNaN);  // a coverage run's next corridor
+      // A break at a coverage run's next corridor, and where the supervisor carried the robot on.
+      if (!s.empty() && (q.leg != last_leg || starts_stretch(*runs[i], k))) s.push_back(kNaN), e.push_back(kNaN);
       s.push_back(q.s_m), e.push_back(q.lateral_m);
       last_leg = q.leg;
     }

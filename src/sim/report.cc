@@ -34,6 +34,22 @@ void visit_metrics(M& m, F&& f) {
   f("path_m", m.path_m);
   f("max_abs_lateral_m", m.max_abs_lateral_m);
   f("brushes", m.brushes);
+  f("plants_damaged", m.plants_damaged);
+}
+
+template <class I, class F>
+void visit_intervention(I& i, F&& f) {
+  f("t_s", i.t_s);
+  f("reason", i.reason);
+  f("leg", i.leg);
+  f("corridor", i.corridor);
+  f("x", i.x);
+  f("y", i.y);
+  f("s_m", i.s_m);
+  f("reached_s_m", i.reached_s_m);
+  f("resumed_s_m", i.resumed_s_m);
+  f("time_lost_s", i.time_lost_s);
+  f("sample", i.sample);
 }
 
 template <class T, class F>
@@ -194,6 +210,36 @@ json coverage_json(const CoverageResult& c) {
   return j;
 }
 
+// result.json's "supervisor": the totals, then each intervention.
+json supervisor_json(const SupervisorResult& s) {
+  json j = {{"interventions", s.interventions.size()},
+            {"autonomous_distance_m", s.autonomous_distance_m},
+            {"metres_per_intervention", number_or_null(s.metres_per_intervention())},
+            {"time_lost_s", s.time_lost_s}};
+  j["log"] = json::array();
+  for (const Intervention& i : s.interventions) {
+    json e;
+    visit_intervention(i, [&](const char* k, const auto& v) { e[k] = v; });
+    j["log"].push_back(e);
+  }
+  return j;
+}
+
+SupervisorResult read_supervisor(const std::filesystem::path& file, const json& j) {
+  SupervisorResult s;
+  const FieldReader top(file, j, "supervisor.");
+  top("autonomous_distance_m", s.autonomous_distance_m);
+  top("time_lost_s", s.time_lost_s);
+  const json& log = top.at("log");
+  if (!log.is_array()) top.fail("log", "must be a list", log);
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    Intervention i;
+    visit_intervention(i, FieldReader(file, log[k], "supervisor.log[" + std::to_string(k) + "]."));
+    s.interventions.push_back(i);
+  }
+  return s;
+}
+
 CoverageResult read_coverage(const std::filesystem::path& file, const json& j) {
   CoverageResult c;
   const FieldReader top(file, j, "coverage.");
@@ -234,6 +280,12 @@ BatchStats batch_stats(const std::vector<RunResult>& runs) {
     ++st.runs;
     st.successes += r.success ? 1 : 0;
     st.total_path_m += r.metrics.path_m;
+    st.plants_damaged += r.metrics.plants_damaged;
+    if (r.supervisor) {
+      st.supervised = true;
+      st.interventions += static_cast<int>(r.supervisor->interventions.size());
+      st.autonomous_distance_m += r.supervisor->autonomous_distance_m;
+    }
     st.sim_seconds += r.sim_seconds;
     if (has_rmse(r)) rmse.push_back(r.metrics.rmse_m);
   }
@@ -390,6 +442,7 @@ json result_json(const RunResult& r) {
   j["command"] = r.command;
   j["software"] = software_json();
   if (r.coverage) j["coverage"] = coverage_json(*r.coverage);
+  if (r.supervisor) j["supervisor"] = supervisor_json(*r.supervisor);
   return j;
 }
 
@@ -423,6 +476,7 @@ RunResult parse_result_json(const std::string& text, const std::filesystem::path
   r.command = j.value("command", json());
   r.software = j.value("software", json());
   if (j.contains("coverage")) r.coverage = read_coverage(file, top.at("coverage"));
+  if (j.contains("supervisor")) r.supervisor = read_supervisor(file, top.at("supervisor"));
   return r;
 }
 
@@ -438,6 +492,7 @@ json run_entry(const RunResult& r) {
           {"success", r.success},
           {"reason", r.reason},
           {"brushes", r.metrics.brushes},
+          {"plants_damaged", r.metrics.plants_damaged},
           {"sim_seconds", r.sim_seconds},
           {"wall_seconds", r.wall_seconds},
           // The closed loop's own: loading the world and starting the
@@ -447,6 +502,11 @@ json run_entry(const RunResult& r) {
     json c = coverage_json(*r.coverage);
     c.erase("corridors");  // result.json has them
     e["coverage"] = c;
+  }
+  if (r.supervisor) {
+    json s = supervisor_json(*r.supervisor);
+    s.erase("log");  // result.json has it
+    e.update(s);
   }
   return e;
 }
@@ -488,6 +548,13 @@ json summary_json(const std::vector<RunResult>& runs, const json& config_given, 
   j["rmse_mean_m"] = number_or_null(st.rmse_mean_m);
   j["rmse_std_m"] = number_or_null(st.rmse_std_m);
   j["total_path_m"] = st.total_path_m;
+  j["plants_damaged"] = st.plants_damaged;
+  if (st.supervised) {
+    j["interventions"] = st.interventions;
+    j["autonomous_distance_m"] = st.autonomous_distance_m;
+    j["metres_per_intervention"] =
+        st.interventions > 0 ? json(st.autonomous_distance_m / st.interventions) : json();
+  }
   j["sim_seconds"] = st.sim_seconds;
   j["wall_seconds"] = wall_seconds;
   j["real_time_factor"] = wall_seconds > 0 ? json(st.sim_seconds / wall_seconds) : json();
@@ -521,15 +588,20 @@ std::string table_markdown(const std::vector<RunResult>& runs, const std::string
   const BatchStats st = batch_stats(runs);
   std::ostringstream out;
   if (!title.empty()) out << "### " << md_cell(title) << "\n\n";
-  out << "| Test number | Test type | Path length [m] | RMSE [m] | Result |\n";
-  out << "| --- | --- | ---: | ---: | --- |\n";
+  // Interventions only where a supervisor was there to make them.
+  out << "| Test number | Test type | Path length [m] | RMSE [m] | Plants damaged |"
+      << (st.supervised ? " Interventions |" : "") << " Result |\n";
+  out << "| --- | --- | ---: | ---: | ---: |" << (st.supervised ? " ---: |" : "") << " --- |\n";
   for (const RunResult* r : order) {
     out << "| test " << r->index + 1 << " | " << md_cell(r->type) << " | " << fixed(r->metrics.path_m, 2) << " | "
-        << (has_rmse(*r) ? fixed(r->metrics.rmse_m, 3) : "–") << " | " << md_cell(r->reason) << " |\n";
+        << (has_rmse(*r) ? fixed(r->metrics.rmse_m, 3) : "–") << " | " << r->metrics.plants_damaged << " | ";
+    if (st.supervised) out << (r->supervisor ? std::to_string(r->supervisor->interventions.size()) : "–") << " | ";
+    out << md_cell(r->reason) << " |\n";
   }
   const std::string rmse = st.rmse_runs > 0 ? fixed(st.rmse_mean_m, 3) + " ± " + fixed(st.rmse_std_m, 3) : "–";
-  out << "| overall | " << md_cell(common_type(order)) << " | " << fixed(st.total_path_m, 2) << " | " << rmse
-      << " | " << success_rate_text(st.successes, st.runs) << " |\n\n";
+  out << "| overall | " << md_cell(common_type(order)) << " | " << fixed(st.total_path_m, 2) << " | " << rmse << " | "
+      << st.plants_damaged << " | " << (st.supervised ? std::to_string(st.interventions) + " | " : "")
+      << success_rate_text(st.successes, st.runs) << " |\n\n";
   if (order.empty()) {
     out << "No runs.\n";
     return out.str();
@@ -554,13 +626,13 @@ std::string corridor_table_markdown(const RunResult& r) {
       << c.corridors_planned << " corridors, " << count_of(c.turns, "turn") << ", headland " << fixed(c.headland_time_s, 1)
       << " s, collisions " << c.collisions << (c.failed_phase.empty() ? "" : ", failed in the " + c.failed_phase + " phase")
       << "\n\n";
-  out << "| Corridor | Direction | Path length [m] | RMSE [m] | Entry lateral [m] | Entry heading [deg] | Turn into it [s] | Result |\n";
-  out << "| ---: | --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  out << "| Corridor | Direction | Path length [m] | RMSE [m] | Plants damaged | Entry lateral [m] | Entry heading [deg] | Turn into it [s] | Result |\n";
+  out << "| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   const auto or_dash = [](double v, int decimals) { return std::isfinite(v) ? fixed(v, decimals) : std::string("–"); };
   for (const CorridorResult& leg : c.corridors) {
     out << "| " << leg.corridor << " | " << (leg.direction > 0 ? "+x" : "−x") << " | " << fixed(leg.metrics.path_m, 2)
         << " | " << (leg.metrics.rmse_samples > 0 ? fixed(leg.metrics.rmse_m, 3) : "–") << " | "
-        << or_dash(leg.entry_lateral_m, 3) << " | " << or_dash(leg.entry_heading_deg, 1) << " | "
+        << leg.metrics.plants_damaged << " | " << or_dash(leg.entry_lateral_m, 3) << " | " << or_dash(leg.entry_heading_deg, 1) << " | "
         << fixed(leg.headland_time_s, 1) << " | " << md_cell(leg.reason) << (leg.success ? "" : " (" + leg.phase + ")")
         << " |\n";
   }
@@ -569,16 +641,18 @@ std::string corridor_table_markdown(const RunResult& r) {
 
 std::string table_csv(const std::vector<RunResult>& runs) {
   const BatchStats st = batch_stats(runs);
-  std::string out = "test,id,seed,type,path_m,rmse_m,rmse_std_m,success,successes,runs,reason\n";
+  std::string out = "test,id,seed,type,path_m,rmse_m,rmse_std_m,success,successes,runs,reason,plants_damaged,interventions\n";
   for (const RunResult* r : by_index(runs)) {
     out += std::to_string(r->index + 1) + "," + csv::quote(r->id) + "," + std::to_string(r->seed) + "," +
            csv::quote(r->type) + "," + csv::number(r->metrics.path_m) + "," +
            (has_rmse(*r) ? csv::number(r->metrics.rmse_m) : "") + ",," + (r->success ? "1" : "0") + ",,," +
-           csv::quote(r->reason) + "\n";
+           csv::quote(r->reason) + "," + std::to_string(r->metrics.plants_damaged) + "," +
+           (r->supervisor ? std::to_string(r->supervisor->interventions.size()) : "") + "\n";
   }
   out += "overall,,,," + csv::number(st.total_path_m) + "," + csv::number(st.rmse_mean_m) + "," +
          csv::number(st.rmse_std_m) + "," + csv::number(st.success_rate) + "," + std::to_string(st.successes) + "," +
-         std::to_string(st.runs) + ",\n";
+         std::to_string(st.runs) + ",," + std::to_string(st.plants_damaged) + "," +
+         (st.supervised ? std::to_string(st.interventions) : "") + "\n";
   return out;
 }
 

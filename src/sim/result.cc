@@ -1,6 +1,7 @@
 #include "lavender/sim/result.h"
 
 #include <array>
+#include <limits>
 #include <utility>
 
 namespace lavender::sim {
@@ -50,6 +51,11 @@ double SetupTiming::total() const {
   double sum = 0;
   visit_setup_parts(*this, [&](const char*, double part) { sum += part; });
   return sum;
+}
+
+double SupervisorResult::metres_per_intervention() const {
+  if (interventions.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return autonomous_distance_m / static_cast<double>(interventions.size());
 }
 
 const char* outcome_name(Outcome o) { return name_in(kNames, o, "error"); }

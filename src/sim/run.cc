@@ -1,6 +1,8 @@
 #include "lavender/sim/run.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -22,14 +24,27 @@ cv::Mat resized_nearest(const cv::Mat& img, int w, int h) {
   return out;
 }
 
+// The pose `lateral_m` left of the centerline at arc length s_m, turned
+// `heading_rad` from its direction.
+geometry::Pose2 pose_on_line(const geometry::Polyline2& centerline, double s_m, double lateral_m, double heading_rad) {
+  const Eigen::Vector2d p = centerline.point_at(s_m);
+  const Eigen::Vector2d t = centerline.tangent_at(s_m);
+  const Eigen::Vector2d left(-t.y(), t.x());
+  const Eigen::Vector2d xy = p + lateral_m * left;
+  return {xy.x(), xy.y(), geometry::wrap_angle(std::atan2(t.y(), t.x()) + heading_rad)};
+}
+
 geometry::Pose2 start_pose(const geometry::Polyline2& centerline, const StartParams& start, Rng& rng) {
   const double lateral = start.lateral_m.draw(rng);
   const double heading = start.heading_deg.draw(rng) * std::numbers::pi / 180.0;
-  const Eigen::Vector2d p = centerline.point_at(start.s_m);
-  const Eigen::Vector2d t = centerline.tangent_at(start.s_m);
-  const Eigen::Vector2d left(-t.y(), t.x());
-  const Eigen::Vector2d xy = p + lateral * left;
-  return {xy.x(), xy.y(), geometry::wrap_angle(std::atan2(t.y(), t.x()) + heading)};
+  return pose_on_line(centerline, start.s_m, lateral, heading);
+}
+
+// Sets the robot down at `pose` and lets it settle on its wheels: a quarter
+// of a second of physics that the run's clock does not count.
+void set_down(physics::PhysicsWorld& physics, const geometry::Pose2& pose, double rate_hz) {
+  physics.set_robot_pose(pose);
+  for (int k = 0; k < static_cast<int>(0.25 * rate_hz); ++k) physics.step();
 }
 
 // Checks that `stage` is the one due (`next`) and makes `then` due next.
@@ -75,17 +90,17 @@ RunState start_run(std::shared_ptr<const World> world, const RunPlan& plan, std:
   run.outputs_ = colour_read ? render::RenderOutputs::kAll : render::RenderOutputs::kDepthLabels;
   run.physics_ = std::make_unique<physics::PhysicsWorld>(
       w.physics_scene ? w.physics_scene : physics::StaticScene::build(w.field), w.robot, p.physics, p.robot);
-  run.course_ = make_course(w, plan, std::move(driver));
+  run.supervisor_ = std::make_unique<Supervisor>(p.supervisor);
+  run.course_ = make_course(w, plan, std::move(driver), *run.supervisor_);
   run.camera_rng_ = rng.stream("camera");
   run.commands_ = LatencyQueue(ticks_of(p.loop.latency_s, p.physics));
   run.odometry_ = WheelOdometry(w.robot.track_m * p.robot.wheel_separation_multiplier);
   run.result_ = named_result(plan);
+  if (run.supervisor_->enabled()) run.result_.supervisor.emplace();
   run.wall_start_ = wall0;
 
   const geometry::Pose2 start = start_pose(corridor.centerline, p.start, start_rng);
-  run.physics_->set_robot_pose(start);
-  // Let the robot settle on its wheels before the clock starts.
-  for (int k = 0; k < static_cast<int>(0.25 * p.physics.rate_hz); ++k) run.physics_->step();
+  set_down(*run.physics_, start, p.physics.rate_hz);
   run.result_.events.push_back(
       {0.0, "start", {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}, {"corridor", plan.corridor}}});
   run.result_.timing.setup.start_s = seconds_since(wall0);
@@ -188,7 +203,62 @@ void record(RunState& run) {
 
   const physics::StepEvents& ev = run.physics_->events();
   if (ev.new_brushes > 0) run.result_.events.push_back({s.t_s, "brush", {{"count", ev.new_brushes}, {"s_m", s.s_m}}});
+  // A lavender plant is damaged once, the first tick its core is touched.
+  for (const physics::CoreContact& c : ev.collisions) {
+    if (c.kind != field::InstanceKind::kLavender || !run.damaged_.insert(c.index).second) continue;
+    run.result_.events.push_back({s.t_s, "damage", {{"index", c.index}, {"x", c.point.x()}, {"y", c.point.y()},
+                                                    {"s_m", s.s_m}, {"leg", s.leg}}});
+  }
 }
+
+// The supervisor took back this tick's failure: the robot goes back on the
+// centerline skip_m past the farthest point of its stretch (since the leg
+// began or the last intervention), with nothing on its way to the wheels
+// and a driver that starts afresh.
+void RunState::put_back(const Verdict& failure) {
+  RunState& run = *this;
+  const Supervisor& supervisor = *supervisor_;
+  SupervisorResult& log = *run.result_.supervisor;
+  const std::vector<Sample>& trajectory = run.result_.trajectory;
+  const Sample& now = trajectory.back();
+  std::size_t first = trajectory.size() - 1;
+  const std::size_t floor = log.interventions.empty() ? 0 : log.interventions.back().sample;
+  while (first > floor && trajectory[first - 1].leg == now.leg) --first;
+  double reached = -std::numeric_limits<double>::infinity(), reached_t_s = now.t_s;
+  for (std::size_t i = first; i < trajectory.size(); ++i) {
+    if (trajectory[i].s_m > reached) {
+      reached = trajectory[i].s_m;
+      reached_t_s = trajectory[i].t_s;
+    }
+  }
+  const geometry::Polyline2& line = run.course_->centerline();
+  const double length = line.length();
+  Intervention i;
+  i.t_s = now.t_s;
+  i.reason = outcome_name(failure.outcome);
+  i.leg = now.leg;
+  i.corridor = run.course_->corridors().at(static_cast<std::size_t>(now.leg));
+  i.x = now.pose.x;
+  i.y = now.pose.y;
+  i.s_m = now.s_m;
+  i.reached_s_m = std::clamp(reached, 0.0, length);
+  i.resumed_s_m = std::min(i.reached_s_m + supervisor.params().skip_m, length);
+  i.time_lost_s = now.t_s - reached_t_s;
+  i.sample = trajectory.size();
+  run.result_.events.push_back({now.t_s, "intervention", {{"count", supervisor.interventions()}, {"reason", i.reason},
+                                                          {"detail", failure.detail}, {"x", i.x}, {"y", i.y},
+                                                          {"s_m", i.s_m}, {"resumed_s_m", i.resumed_s_m},
+                                                          {"time_lost_s", i.time_lost_s}, {"leg", i.leg}}});
+  log.interventions.push_back(i);
+
+  set_down(*run.physics_, pose_on_line(line, i.resumed_s_m, 0.0, 0.0), run.params_.physics.rate_hz);
+  run.commands_.clear();
+  run.in_force_ = {};
+  run.physics_->set_command(run.in_force_);
+  run.decision_ = {};
+  run.course_->driver().reset();
+}
+
 
 void monitor(RunState& run) {
   enter(run.next_, Stage::kMonitor, Stage::kSense);
@@ -204,13 +274,18 @@ void monitor(RunState& run) {
                             .end_of_row = run.decision_.end_of_row,
                             .row_seen = run.decision_.row_seen()};
   run.verdict_ = run.course_->judge(reading, run.robot(), run.result_);
-  if (!run.verdict_) return;
-  run.next_ = Stage::kEnded;
-  if (run.verdict_->check == Check::kCollision) {
+  const std::optional<Verdict> taken_back = run.supervisor_->pending();
+  const Verdict* failure = run.verdict_ ? &*run.verdict_ : taken_back ? &*taken_back : nullptr;
+  if (failure && failure->check == Check::kCollision) {
     const auto& c = ev.collisions.front();
     run.result_.events.push_back({s.t_s, "collision", {{"kind", c.kind == field::InstanceKind::kLavender ? "lavender" : "weed"},
                                                        {"index", c.index}, {"x", c.point.x()}, {"y", c.point.y()}}});
   }
+  if (taken_back) {
+    run.supervisor_->clear_pending();
+    run.put_back(*taken_back);
+  }
+  if (run.verdict_) run.next_ = Stage::kEnded;
 }
 
 bool step(RunState& run, render::View& view, perception::Segmenter& segmenter) {
@@ -232,6 +307,22 @@ RunResult finish(RunState&& run) {
   r.sim_seconds = r.trajectory.empty() ? 0.0 : r.trajectory.back().t_s;
   run.course_->finish(r);
   r.metrics.brushes = static_cast<int>(run.physics_->total_brushes());
+  r.metrics.plants_damaged = static_cast<int>(run.damaged_.size());
+  if (r.coverage) {
+    for (const Event& e : r.events) {
+      if (e.type != "damage") continue;
+      for (CorridorResult& c : r.coverage->corridors) c.metrics.plants_damaged += c.leg == e.data.at("leg").get<int>() ? 1 : 0;
+    }
+  }
+  if (r.supervisor) {
+    // The row driven, less the stretches the supervisor carried it over.
+    double skipped = 0;
+    for (const Intervention& i : r.supervisor->interventions) {
+      skipped += i.resumed_s_m - i.reached_s_m;
+      r.supervisor->time_lost_s += i.time_lost_s;
+    }
+    r.supervisor->autonomous_distance_m = std::max(0.0, r.metrics.s_end_m - r.metrics.s_start_m - skipped);
+  }
   r.events.push_back({r.sim_seconds, "termination", {{"reason", r.reason}, {"detail", run.verdict_->detail}}});
   r.wall_seconds = seconds_since(run.wall_start_);
   return r;

@@ -26,3 +26,6 @@ lavender_test(provenance_cli_test SOURCES provenance_cli_test.cc DEPS lavender_t
 
 # Figures the docs quote from committed results match those results.
 lavender_test(docs_figures_test SOURCES docs_figures_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
+
+# Plant damage, and the supervisor's interventions: counted, placed, reported.
+lavender_test(damage_supervisor_cli_test SOURCES damage_supervisor_cli_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)

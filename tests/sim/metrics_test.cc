@@ -77,6 +77,34 @@ TEST(PathLength, CountsOnlyStepsInsideTheRow) {
   EXPECT_DOUBLE_EQ(path_length_in_row(t, 5.0), 5.0);
 }
 
+TEST(Rmse, StretchesAreNotInterpolatedAcrossTheJump) {
+  // Error 0.1 over s in [0, 2], then the supervisor carries the robot to
+  // s = 3 where it drives on with error 0.3 to s = 4. Across the jump, one
+  // stretch would interpolate 0.1 -> 0.3 over [2, 3]; two stretches sample
+  // [0, 2] (5 points at 0.5 m) and [3, 4] (3 points) only.
+  std::vector<Sample> t{at(0.0, 0.1), at(2.0, 0.1), at(3.0, 0.3), at(4.0, 0.3)};
+  const std::vector<std::size_t> starts{2};
+  Metrics m;
+  compute_rmse(t, starts, 10.0, 0.5, m);
+  EXPECT_EQ(m.rmse_samples, 8);
+  EXPECT_NEAR(m.rmse_m, std::sqrt((5 * 0.01 + 3 * 0.09) / 8), 1e-12);
+  EXPECT_DOUBLE_EQ(m.s_start_m, 0.0);
+  EXPECT_DOUBLE_EQ(m.s_end_m, 4.0);
+  EXPECT_NEAR(m.max_abs_lateral_m, 0.3, 1e-12);
+  // The jump is no path driven: (0,0.1)->(2,0.1) and (3,0.3)->(4,0.3).
+  EXPECT_NEAR(path_length_in_row(t, 10.0, starts), 3.0, 1e-12);
+  EXPECT_GT(path_length_in_row(t, 10.0), 4.0);
+}
+
+TEST(Rmse, NoStretchesIsTheSingleStretch) {
+  std::vector<Sample> t{at(0.0, 0.0), at(1.3, 0.2), at(4.0, 0.4)};
+  Metrics one, none;
+  compute_rmse(t, 10.0, 0.05, one);
+  compute_rmse(t, std::vector<std::size_t>{}, 10.0, 0.05, none);
+  EXPECT_EQ(one.rmse_m, none.rmse_m);
+  EXPECT_EQ(one.rmse_samples, none.rmse_samples);
+}
+
 TEST(MeanStd, SampleStandardDeviation) {
   // The paper's simulation RMSEs: 0.077, 0.073, 0.082.
   const MeanStd m = mean_std({0.077, 0.073, 0.082});

@@ -40,14 +40,33 @@ TEST(PlotRun, FieldAndLateralPanels) {
   EXPECT_EQ(pixels_of(img, io::colour::kRed), 0);      // no collisions
 }
 
-TEST(PlotRun, CollisionsAreRed) {
+TEST(PlotRun, CollisionsAndDamagedPlantsAreRed) {
   const auto field = fake_field();
   auto run = fake_run(1, 0.12, 4.0, false, Outcome::kCollision);
-  run.events.push_back({run.sim_seconds, "collision", {{"instance", 30}}});
   run.events.push_back({2.0, "collision", {{"position", {3.0, 0.9}}}});
+  const int collision_only = pixels_of(plot_run(field, run), io::colour::kRed);
+  EXPECT_GT(collision_only, 20);
+  run.events.push_back({run.sim_seconds, "damage", {{"index", 30}}});
   const cv::Mat img = plot_run(field, run);
   keep("plot_run_collision.png", img);
-  EXPECT_GT(pixels_of(img, io::colour::kRed), 100);
+  EXPECT_GT(pixels_of(img, io::colour::kRed), collision_only + 20);  // the damaged plant's core, circled
+}
+
+TEST(PlotRun, InterventionsArePurpleAndBreakThePath) {
+  const auto field = fake_field();
+  auto run = fake_run(0, 0.05, 8);
+  const cv::Mat plain = plot_run(field, run);
+  run.supervisor.emplace();
+  Intervention i;
+  i.sample = run.trajectory.size() / 2;
+  i.x = run.trajectory[i.sample - 1].position.x();
+  i.y = run.trajectory[i.sample - 1].position.y();
+  run.supervisor->interventions.push_back(i);
+  const cv::Mat img = plot_run(field, run);
+  keep("plot_run_intervention.png", img);
+  // One more purple marker than the end's, and the path one step shorter.
+  EXPECT_GT(pixels_of(img, io::colour::kPurple), pixels_of(plain, io::colour::kPurple) + 50);
+  EXPECT_LE(pixels_of(img, io::colour::kGold), pixels_of(plain, io::colour::kGold));
 }
 
 TEST(PlotRun, LongRowsExaggerateTheLateralScale) {

@@ -67,12 +67,12 @@ TEST(BatchStats, OneRunHasZeroStdAndNoRunsHaveNoMean) {
 TEST(TableMarkdown, PaperTableOne) {
   const std::string md = table_markdown(paper_runs(), "paper_sim");
   EXPECT_THAT(md, HasSubstr("### paper_sim\n"));
-  EXPECT_THAT(md, HasSubstr("| Test number | Test type | Path length [m] | RMSE [m] | Result |\n"));
-  EXPECT_THAT(md, HasSubstr("| test 1 | simulation | 8.26 | 0.077 | success |\n"));
-  EXPECT_THAT(md, HasSubstr("| test 2 | simulation | 8.36 | 0.073 | success |\n"));
-  EXPECT_THAT(md, HasSubstr("| test 3 | simulation | 8.14 | 0.082 | success |\n"));
+  EXPECT_THAT(md, HasSubstr("| Test number | Test type | Path length [m] | RMSE [m] | Plants damaged | Result |\n"));
+  EXPECT_THAT(md, HasSubstr("| test 1 | simulation | 8.26 | 0.077 | 0 | success |\n"));
+  EXPECT_THAT(md, HasSubstr("| test 2 | simulation | 8.36 | 0.073 | 0 | success |\n"));
+  EXPECT_THAT(md, HasSubstr("| test 3 | simulation | 8.14 | 0.082 | 0 | success |\n"));
   // 0.0773 ± 0.0045: the paper printed 0.004, which is the population std (n).
-  EXPECT_THAT(md, HasSubstr("| overall | simulation | 24.76 | 0.077 ± 0.005 | 3/3 (100 %) |\n"));
+  EXPECT_THAT(md, HasSubstr("| overall | simulation | 24.76 | 0.077 ± 0.005 | 0 | 3/3 (100 %) |\n"));
   EXPECT_THAT(md, HasSubstr("sampled every 0.050 m"));
 }
 
@@ -81,17 +81,31 @@ TEST(TableMarkdown, FailedRunsCountInRmseUnlessTheyDroveNothing) {
   runs[1].success = false;
   runs[1].outcome = Outcome::kCollision;
   runs[1].reason = "collision";
+  runs[1].metrics.plants_damaged = 1;
   runs[2].success = false;
   runs[2].outcome = Outcome::kError;
   runs[2].reason = "error: a | b";
   runs[2].metrics.rmse_samples = 0;
   runs[2].metrics.path_m = 0;
   const std::string md = table_markdown(runs, "");
-  EXPECT_THAT(md, HasSubstr("| test 2 | simulation | 8.36 | 0.073 | collision |\n"));
-  EXPECT_THAT(md, HasSubstr("| test 3 | simulation | 0.00 | – | error: a \\| b |\n"));
+  EXPECT_THAT(md, HasSubstr("| test 2 | simulation | 8.36 | 0.073 | 1 | collision |\n"));
+  EXPECT_THAT(md, HasSubstr("| test 3 | simulation | 0.00 | – | 0 | error: a \\| b |\n"));
   // Mean of 0.077 and 0.073: 0.075 ± 0.00283.
-  EXPECT_THAT(md, HasSubstr("| overall | simulation | 16.62 | 0.075 ± 0.003 | 1/3 (33 %) |\n"));
+  EXPECT_THAT(md, HasSubstr("| overall | simulation | 16.62 | 0.075 ± 0.003 | 1 | 1/3 (33 %) |\n"));
   EXPECT_THAT(md, HasSubstr("over the 2 of 3 runs"));
+}
+
+TEST(TableMarkdown, InterventionsOnlyWithASupervisor) {
+  auto runs = paper_runs();
+  EXPECT_THAT(table_markdown(runs, ""), Not(HasSubstr("Interventions")));
+  runs[0].supervisor.emplace();
+  runs[0].supervisor->interventions.resize(2);
+  const std::string md = table_markdown(runs, "");
+  EXPECT_THAT(md, HasSubstr("| RMSE [m] | Plants damaged | Interventions | Result |\n"));
+  EXPECT_THAT(md, HasSubstr("| test 1 | simulation | 8.26 | 0.077 | 0 | 2 | success |\n"));
+  EXPECT_THAT(md, HasSubstr("| test 2 | simulation | 8.36 | 0.073 | 0 | – | success |\n"));
+  EXPECT_THAT(md, HasSubstr("| overall | simulation | 24.76 | 0.077 ± 0.005 | 0 | 2 | 3/3 (100 %) |\n"));
+  EXPECT_THAT(lines_of(table_csv(runs))[1], ::testing::EndsWith(",success,0,2"));
 }
 
 TEST(TableMarkdown, RowsInIndexOrder) {
@@ -105,10 +119,10 @@ TEST(TableCsv, ParsesBackAtFullPrecision) {
   const auto runs = paper_runs();
   const auto lines = lines_of(table_csv(runs));
   ASSERT_EQ(lines.size(), 5u);
-  EXPECT_EQ(lines[0], "test,id,seed,type,path_m,rmse_m,rmse_std_m,success,successes,runs,reason");
-  EXPECT_EQ(lines[1], "1,run_0_seed_1,1,simulation,8.26,0.077,,1,,,success");
+  EXPECT_EQ(lines[0], "test,id,seed,type,path_m,rmse_m,rmse_std_m,success,successes,runs,reason,plants_damaged,interventions");
+  EXPECT_EQ(lines[1], "1,run_0_seed_1,1,simulation,8.26,0.077,,1,,,success,0,");
   const auto overall = split(lines[4], ',');
-  ASSERT_EQ(overall.size(), 11u);
+  ASSERT_EQ(overall.size(), 13u);
   const BatchStats st = batch_stats(runs);
   EXPECT_EQ(overall[0], "overall");
   EXPECT_EQ(std::stod(overall[4]), st.total_path_m);
@@ -122,7 +136,7 @@ TEST(TableCsv, ParsesBackAtFullPrecision) {
 TEST(TableCsv, QuotesCellsWithCommas) {
   auto runs = paper_runs();
   runs[0].reason = "error: bad \"x\", y";
-  EXPECT_THAT(table_csv(runs), HasSubstr(",\"error: bad \"\"x\"\", y\"\n"));
+  EXPECT_THAT(table_csv(runs), HasSubstr(",\"error: bad \"\"x\"\", y\",0,\n"));
 }
 
 TEST(SummaryJson, ExactlyTheRequiredTopLevelKeys) {
@@ -134,8 +148,9 @@ TEST(SummaryJson, ExactlyTheRequiredTopLevelKeys) {
   const std::set<std::string> expected = {"runs",          "successes",    "success_rate", "rmse_mean_m",
                                           "rmse_std_m",    "total_path_m", "sim_seconds",  "wall_seconds",
                                           "real_time_factor", "per_run",   "config_given", "config_used",
-                                          "timing",        "inputs",       "commands",     "software"};
-  EXPECT_EQ(keys, expected);
+                                          "timing",        "inputs",       "commands",     "software",
+                                          "plants_damaged"};
+  EXPECT_EQ(keys, expected) << "interventions and their sums only with a supervisor";
   EXPECT_EQ(j["runs"], 3);
   EXPECT_EQ(j["successes"], 3);
   EXPECT_EQ(j["success_rate"], 1.0);
@@ -254,6 +269,38 @@ TEST_F(RunFiles, ResultJsonRoundTrips) {
   EXPECT_EQ(back.timing.ticks, run.timing.ticks);
   EXPECT_EQ(back.config_used, run.config_used);
   EXPECT_TRUE(back.trajectory.empty());
+}
+
+TEST_F(RunFiles, DamageAndInterventionsRoundTrip) {
+  run.metrics.plants_damaged = 2;
+  run.supervisor.emplace();
+  Intervention i;
+  i.t_s = 3.5;
+  i.reason = "collision";
+  i.s_m = 2.0;
+  i.reached_s_m = 2.1;
+  i.resumed_s_m = 3.1;
+  i.time_lost_s = 0.25;
+  i.sample = 840;
+  run.supervisor->interventions = {i, i};
+  run.supervisor->autonomous_distance_m = 6.0;
+  run.supervisor->time_lost_s = 0.5;
+  write_run_files(dir.path(), run, 5);
+  const RunResult back = read_result_json(dir / "result.json");
+  EXPECT_EQ(result_json(back).dump(), result_json(run).dump());
+  ASSERT_TRUE(back.supervisor);
+  EXPECT_EQ(back.supervisor->interventions.size(), 2u);
+  EXPECT_EQ(back.supervisor->interventions[1].sample, 840u);
+  EXPECT_EQ(back.metrics.plants_damaged, 2);
+  const auto j = result_json(back);
+  EXPECT_EQ(j["supervisor"]["interventions"], 2);
+  EXPECT_EQ(j["supervisor"]["metres_per_intervention"], 3.0);
+  const auto entry = summary_json({back}, {}, {}, 1.0);
+  EXPECT_EQ(entry["per_run"][0]["interventions"], 2);
+  EXPECT_FALSE(entry["per_run"][0].contains("log")) << "the log is result.json's";
+  EXPECT_EQ(entry["interventions"], 2);
+  EXPECT_EQ(entry["metres_per_intervention"], 3.0);
+  EXPECT_EQ(entry["plants_damaged"], 2);
 }
 
 TEST_F(RunFiles, ACoverageRunsCorridorsAndPhasesRoundTrip) {

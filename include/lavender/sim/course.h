@@ -8,6 +8,9 @@
 //                     now; annotate(): what else a sample says (leg, phase)
 //   monitor           judge(): whether the run ends, and how
 //   finish            finish(): the run's metrics from its samples
+//
+// A course offers each failure inside a row to the run's Supervisor before
+// it acts on it (supervisor.h); one that is taken back does not end the run.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +24,7 @@
 #include "lavender/sim/monitors.h"
 #include "lavender/sim/result.h"
 #include "lavender/sim/run_plan.h"
+#include "lavender/sim/supervisor.h"
 #include "lavender/sim/world.h"
 
 namespace lavender::sim {
@@ -50,7 +54,7 @@ class Course {
 // every frame.
 class RowCourse final : public Course {
  public:
-  RowCourse(const World& world, const RunPlan& plan, std::unique_ptr<Driver> driver);
+  RowCourse(const World& world, const RunPlan& plan, std::unique_ptr<Driver> driver, Supervisor& supervisor);
 
   Driver& driver() override { return *driver_; }
   const geometry::Polyline2& centerline() const override { return centerline_; }
@@ -61,10 +65,12 @@ class RowCourse final : public Course {
 
  private:
   std::unique_ptr<Driver> driver_;
+  Supervisor& supervisor_;
   int corridor_ = 0;
   geometry::Polyline2 centerline_;
   double row_length_m_ = 0;
   double rmse_spacing_m_ = 0;
+  MonitorParams monitors_params_;
   Monitors monitors_;
 };
 
@@ -73,9 +79,11 @@ std::int64_t ticks_of(double seconds, const physics::PhysicsParams& physics);
 
 // The course the plan asks for: its coverage route when the scenario has a
 // `coverage` block, else its corridor; `row_driver` drives in the rows
-// (null: the row follower of controller.mode). Throws InputError when the
-// route does not fit the field, std::out_of_range for a corridor the field
-// does not have.
-std::unique_ptr<Course> make_course(const World& world, const RunPlan& plan, std::unique_ptr<Driver> row_driver);
+// (null: the row follower of controller.mode); `supervisor` (the run's, it
+// outlives the course) is offered its failures in the rows. Throws
+// InputError when the route does not fit the field, std::out_of_range for a
+// corridor the field does not have.
+std::unique_ptr<Course> make_course(const World& world, const RunPlan& plan, std::unique_ptr<Driver> row_driver,
+                                    Supervisor& supervisor);
 
 }  // namespace lavender::sim

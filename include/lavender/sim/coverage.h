@@ -33,6 +33,6 @@ namespace lavender::sim {
 // leg's corridor (plan.corridor: planning put it there). Throws InputError
 // when the route does not fit the field.
 std::unique_ptr<Course> make_coverage_course(const World& world, const RunPlan& plan,
-                                             std::unique_ptr<Driver> row_driver);
+                                             std::unique_ptr<Driver> row_driver, Supervisor& supervisor);
 
 }  // namespace lavender::sim

@@ -24,6 +24,8 @@ class LatencyQueue {
   std::optional<physics::DriveCommand> take_due(std::int64_t tick);
 
   std::size_t size() const { return pending_.size(); }
+  // Drops every command on its way (the supervisor put the robot back).
+  void clear() { pending_.clear(); }
   std::int64_t latency_ticks() const { return latency_ticks_; }
 
  private:

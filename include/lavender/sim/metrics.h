@@ -2,6 +2,8 @@
 // ground-truth centerline.
 #pragma once
 
+#include <cstddef>
+#include <span>
 #include <vector>
 
 #include "lavender/geometry/polyline.h"
@@ -20,11 +22,26 @@ geometry::Projection locate(const geometry::Polyline2& centerline, const Eigen::
 // samples whose arc lengths bracket it, taking the first time the robot got
 // there. Fills rmse_m, rmse_samples, rmse_spacing_m, s_start_m, s_end_m,
 // max_abs_lateral_m (over the sampled points).
-void compute_rmse(const std::vector<Sample>& trajectory, double row_length_m, double spacing_m, Metrics& out);
+void compute_rmse(std::span<const Sample> trajectory, double row_length_m, double spacing_m, Metrics& out);
+
+// The same over stretches: a new stretch starts at each index of
+// `stretch_starts` (ascending; an intervention's first sample, result.h), so
+// that nothing is interpolated across the jump between two. The RMSE pools
+// the stretches' sample points, s_start_m is the first stretch's and s_end_m
+// the farthest reached. With no starts, exactly the function above.
+void compute_rmse(std::span<const Sample> trajectory, std::span<const std::size_t> stretch_starts,
+                  double row_length_m, double spacing_m, Metrics& out);
 
 // Distance travelled by the base on the ground plane while inside the row
-// (0 <= s <= length): the sum of the steps whose two ends are both inside.
-double path_length_in_row(const std::vector<Sample>& trajectory, double row_length_m);
+// (0 <= s <= length): the sum of the steps whose two ends are both inside,
+// leaving out the jump into each stretch of `stretch_starts`.
+double path_length_in_row(std::span<const Sample> trajectory, double row_length_m,
+                          std::span<const std::size_t> stretch_starts = {});
+
+// The trajectory indices where the supervisor's interventions of `result`
+// start new stretches, shifted to a part of the trajectory that begins at
+// `first` (a coverage leg's first sample) and ends before `end`.
+std::vector<std::size_t> stretch_starts(const RunResult& result, std::size_t first, std::size_t end);
 
 // Mean and sample standard deviation (n - 1; 0 for fewer than two values).
 struct MeanStd {

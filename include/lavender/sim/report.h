@@ -32,6 +32,10 @@ struct BatchStats {
   double rmse_std_m = 0;     // sample std (n - 1); 0 for one run; NaN when rmse_runs == 0
   double total_path_m = 0;   // over all runs
   double sim_seconds = 0;    // over all runs
+  int plants_damaged = 0;    // over all runs
+  bool supervised = false;   // some run had a supervisor: the three below count
+  int interventions = 0;
+  double autonomous_distance_m = 0;
 };
 BatchStats batch_stats(const std::vector<RunResult>& runs);
 

@@ -83,6 +83,7 @@ struct Metrics {
   double path_m = 0;              // distance travelled by the base inside the row
   double max_abs_lateral_m = 0;
   int brushes = 0;                // canopy brushes (not failures)
+  int plants_damaged = 0;         // lavender plants whose woody core the robot touched (docs/metrics.md#plant-damage)
 };
 
 // Where a run's set-up went, in seconds. A long-lived worker (worker.h)
@@ -148,9 +149,31 @@ struct CoverageResult {
   int corridors_completed = 0;
   int turns = 0;                  // headland turns completed (hand-overs to the next corridor)
   double headland_time_s = 0;     // leave and headland phases, all turns
-  int collisions = 0;             // anywhere, headland included (a collision ends the run)
+  int collisions = 0;             // that ended the run: anywhere, headland included (the supervisor's are interventions)
   std::string failed_phase;       // empty on success; else row, leave, headland or entry
   std::vector<CorridorResult> corridors;  // driven or started, in route order
+};
+
+// One time the supervisor put the robot back (docs/metrics.md#interventions).
+struct Intervention {
+  double t_s = 0;                 // the failure's time
+  std::string reason;             // the outcome it took back: collision, row_lost, stuck, diverged, early_end_of_row
+  int leg = 0;                    // coverage: the route's leg; 0 for single-row runs
+  int corridor = 0;
+  double x = 0, y = 0;            // where the robot was
+  double s_m = 0;                 // its arc length then
+  double reached_s_m = 0;         // the farthest arc length reached since the leg or the last intervention
+  double resumed_s_m = 0;         // where it was put back: reached_s_m + skip_m, at most the row's end
+  double time_lost_s = 0;         // from first reaching reached_s_m to the failure: time without progress
+  std::size_t sample = 0;         // the first trajectory sample after it (a new stretch for the RMSE)
+};
+
+struct SupervisorResult {
+  std::vector<Intervention> interventions;
+  double autonomous_distance_m = 0;  // row centerline driven without help (skipped stretches left out)
+  double time_lost_s = 0;            // the interventions' sum
+  // autonomous_distance_m / interventions; NaN (null) with none.
+  double metres_per_intervention() const;
 };
 
 struct RunResult {
@@ -174,6 +197,7 @@ struct RunResult {
   nlohmann::json command;         // the command line that planned it: ["lavender", "run", ...]; null if unknown
   nlohmann::json software;        // who made it ({name, version, commit}); written as this program, read back as stored
   std::optional<CoverageResult> coverage;  // coverage runs only
+  std::optional<SupervisorResult> supervisor;  // runs with a supervisor only
 };
 
 }  // namespace lavender::sim

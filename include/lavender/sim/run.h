@@ -31,6 +31,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include <opencv2/core.hpp>
 
@@ -128,6 +129,8 @@ class RunState {
   friend void monitor(RunState&);
   friend RunResult finish(RunState&&);
   friend void with_driver_input(const RunState&, const std::function<void(const DriverInput&)>&);
+  // The supervisor took back this tick's `failure`: the robot goes back on the line.
+  void put_back(const Verdict& failure);
 
   // Declared first, destroyed last: the physics and the course refer to it.
   std::shared_ptr<const World> world_;
@@ -137,6 +140,7 @@ class RunState {
   render::RenderOutputs outputs_ = render::RenderOutputs::kAll;
 
   std::unique_ptr<physics::PhysicsWorld> physics_;  // on the world's static scene
+  std::unique_ptr<Supervisor> supervisor_;          // before the course, which refers to it
   std::unique_ptr<Course> course_;                  // the corridor or the route; holds the drivers
   Rng camera_rng_{0};                               // a draw a frame: the frame's sensor-noise seed
   LatencyQueue commands_{0};                        // decided, not yet in force
@@ -150,6 +154,7 @@ class RunState {
   control::Decision decision_{};
   physics::DriveCommand in_force_{};
   std::optional<Verdict> verdict_{};
+  std::set<std::int32_t> damaged_{};                // lavender plants whose core the robot touched
   RunResult result_;
   std::chrono::steady_clock::time_point wall_start_;  // for result.wall_seconds
 };

@@ -88,6 +88,22 @@ struct MonitorParams {
   }
 };
 
+// A person beside the robot (docs/metrics.md#interventions): on a failure
+// inside a row that would end the run, they put the robot back on the
+// centerline skip_m past the farthest point it reached, the driver starts
+// afresh and the run goes on. Absent, or enabled false: nobody intervenes.
+struct SupervisorParams {
+  bool enabled = false;
+  int max_interventions = 10;    // the next failure after these ends the run
+  double skip_m = 1.0;           // along the centerline, past the farthest point reached
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled);
+    v("max_interventions", max_interventions, config::int_at_least(0));
+    v("skip_m", skip_m, config::positive());
+  }
+};
+
 struct LoopParams {
   double camera_rate_hz = 15;    // must divide physics.rate_hz
   double latency_s = 0;          // a command takes effect this long after its frame (edge inference)
@@ -186,6 +202,8 @@ struct ScenarioParams {
   SweepParams sweep;
   // A whole-field mission (docs/coverage.md); absent: one corridor a run.
   std::optional<mission::CoverageParams> coverage;
+  // Interventions (docs/metrics.md#interventions); absent: none.
+  std::optional<SupervisorParams> supervisor;
 
   template <class V>
   void visit(V& v) {
@@ -206,6 +224,7 @@ struct ScenarioParams {
     v("robot", robot);
     v("sweep", sweep);
     v("coverage", coverage);
+    v("supervisor", supervisor);
   }
   void validate(const config::Checker& c) const;
 };
