@@ -112,6 +112,29 @@ TEST(Supervisor, PutsTheRobotBackAndTheRunGoesOnToTheRowsEnd) {
   EXPECT_THAT(table, HasSubstr(" | " + std::to_string(n) + " | success |"));
 }
 
+TEST(Supervisor, InACoverageRunTheMissionGoesOnThroughEveryCorridor) {
+  ScratchDir dir("supervisor_coverage");
+  const std::string coverage = std::string(LAVENDER_SOURCE_DIR) + "/scenarios/coverage_smoke.yaml";
+  const auto r = run_lavender("run " + coverage + kIntoTheRow + " --set supervisor.enabled=true --out " +
+                              (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json result = read_json(dir / "out" / "run_00_seed_1" / "result.json");
+  EXPECT_EQ(result["outcome"], "success") << result["reason"];
+  const json& c = result["coverage"];
+  EXPECT_EQ(c["corridors_completed"], c["corridors_planned"]);
+  const json& s = result["supervisor"];
+  ASSERT_GE(s["interventions"].get<int>(), 1);
+  EXPECT_EQ(s["log"][0]["leg"], 0) << "taken back in the first corridor";
+  // The first corridor's driven part less the carried stretch, then the others whole.
+  double driven = 0, skipped = 0;
+  for (const json& leg : c["corridors"]) {
+    driven += leg["metrics"]["s_end_m"].get<double>() - leg["metrics"]["s_start_m"].get<double>();
+    EXPECT_GT(leg["metrics"]["rmse_samples"].get<int>(), 0);
+  }
+  for (const json& i : s["log"]) skipped += i["resumed_s_m"].get<double>() - i["reached_s_m"].get<double>();
+  EXPECT_NEAR(s["autonomous_distance_m"].get<double>(), driven - skipped, 1e-9);
+}
+
 TEST(Supervisor, WithNoInterventionLeftTheFailureEndsTheRun) {
   ScratchDir dir("supervisor_none_left");
   const auto r = run_lavender("run " + kSmoke + kIntoTheRow +

@@ -3,7 +3,9 @@
 // runs to an outcome that is not an error and leaves files that read back
 // (a coverage run with a video once failed on the headland's missing masks).
 // Each world is one sweep over the 16 cells on shared workers; then sharding,
-// merging and --resume over the one-row cells.
+// merging and --resume over the one-row cells. The one-row cells run a
+// second time with a supervisor and a start aimed into the row, so that the
+// recorders see the robot put back mid-run.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -39,7 +41,8 @@ fs::path write_one_row(const ScratchDir& dir) {
   std::ofstream(file) << "name: one_row\n"
                          "world: {file: " + kSource + "/worlds/smoke.yaml, set: [rows.length_m=2.5]}\n"
                          "corridors: [0]\n"
-                         "runs: {count: 1, seed: 1}\n"
+                         "runs: {list: [{seed: 1}, {seed: 2, set: [supervisor.enabled=true, start.heading_deg.kind=fixed,"
+                         " start.heading_deg.value=70]}]}\n"
                          "monitors: {time_limit_s: 12}\n"
                       << kMatrix;
   return file;
@@ -61,38 +64,45 @@ bool starts_with(const fs::path& file, const std::string& magic, std::size_t at 
   return text.size() >= at + magic.size() && text.compare(at, magic.size(), magic) == 0;
 }
 
-// Every variant: an outcome that is not an error, its files, and a bag or a
-// video exactly where its cell asks for one.
+// One run of a cell: an outcome that is not an error, its files, a bag or a
+// video exactly where its cell asks for one, and a supervisor's report
+// exactly where the run had one. Returns its interventions.
+int check_run(const fs::path& run, bool coverage, bool supervised) {
+  SCOPED_TRACE(run.string());
+  const nlohmann::json result = nlohmann::json::parse(testing::read_text(run / "result.json"));
+  const nlohmann::json& config = result.at("config_used");
+  EXPECT_NE(result.at("outcome"), "error") << result.at("reason");
+  EXPECT_TRUE(fs::file_size(run / "trajectory.csv") > 0);
+  EXPECT_TRUE(fs::exists(run / "events.jsonl"));
+  EXPECT_TRUE(fs::exists(run / "trajectory.png"));
+  EXPECT_EQ(result.contains("coverage"), coverage);
+  const bool bag = config.at("loop").at("record_bag"), video = config.at("loop").at("record_video");
+  EXPECT_EQ(fs::exists(run / "run.bag"), bag);
+  EXPECT_EQ(fs::exists(run / "run.mp4"), video);
+  if (bag) {
+    EXPECT_TRUE(starts_with(run / "run.bag", "#ROSBAG V2.0"));
+  }
+  if (video) {
+    EXPECT_TRUE(starts_with(run / "run.mp4", "ftyp", 4)) << "an MP4 file";
+  }
+  EXPECT_FALSE(fs::exists(run / "run.part.mp4"));
+  EXPECT_FALSE(fs::exists(run / "run.bag.part"));
+  EXPECT_EQ(result.contains("supervisor"), supervised);
+  return supervised && result.contains("supervisor") ? result.at("supervisor").at("interventions").get<int>() : 0;
+}
+
+// Every variant's runs (check_run); the one-row cells' second run is supervised.
 void check_cells(const fs::path& out, bool coverage) {
   const nlohmann::json sweep_values = nlohmann::json::parse(testing::read_text(out / "variant_000" / "summary.json"));
   ASSERT_TRUE(sweep_values.contains("runs"));
-  int cells = 0;
+  int interventions = 0;
   for (int v = 0; v < 16; ++v) {
     char id[32];
     std::snprintf(id, sizeof id, "variant_%03d", v);
-    const fs::path run = out / id / "run_00_seed_1";
-    SCOPED_TRACE(run.string());
-    const nlohmann::json result = nlohmann::json::parse(testing::read_text(run / "result.json"));
-    const nlohmann::json& config = result.at("config_used");
-    EXPECT_NE(result.at("outcome"), "error") << result.at("reason");
-    EXPECT_TRUE(fs::file_size(run / "trajectory.csv") > 0);
-    EXPECT_TRUE(fs::exists(run / "events.jsonl"));
-    EXPECT_TRUE(fs::exists(run / "trajectory.png"));
-    EXPECT_EQ(result.contains("coverage"), coverage);
-    const bool bag = config.at("loop").at("record_bag"), video = config.at("loop").at("record_video");
-    EXPECT_EQ(fs::exists(run / "run.bag"), bag);
-    EXPECT_EQ(fs::exists(run / "run.mp4"), video);
-    if (bag) {
-      EXPECT_TRUE(starts_with(run / "run.bag", "#ROSBAG V2.0"));
-    }
-    if (video) {
-      EXPECT_TRUE(starts_with(run / "run.mp4", "ftyp", 4)) << "an MP4 file";
-    }
-    EXPECT_FALSE(fs::exists(run / "run.part.mp4"));
-    EXPECT_FALSE(fs::exists(run / "run.bag.part"));
-    ++cells;
+    check_run(out / id / "run_00_seed_1", coverage, false);
+    if (!coverage) interventions += check_run(out / id / "run_01_seed_2", coverage, true);
   }
-  EXPECT_EQ(cells, 16);
+  if (!coverage) EXPECT_GE(interventions, 8) << "most supervised cells' robots are put back at least once";
 }
 
 TEST(FeatureMatrix, OneRowCellsRunShardMergeAndResume) {

@@ -101,6 +101,23 @@ def test_an_action_drives_and_a_step_after_the_end_raises():
         env.step(None)
 
 
+def test_with_a_supervisor_a_collision_is_an_intervention_and_the_episode_goes_on():
+    into_the_row = {"start.lateral_m.value": 0.0, "start.heading_deg.value": 70.0}
+    alone = lavender.Env("smoke", overrides=into_the_row)
+    assert drive(alone)["outcome"] == "collision"
+    env = lavender.Env("smoke", overrides={**into_the_row, "supervisor.enabled": True})
+    env.reset()
+    seen = []
+    done = False
+    while not done:
+        obs, reward, terminated, truncated, info = env.step(None)
+        seen += [e for e in info["events"] if e["type"] in ("damage", "intervention")]
+        done = terminated or truncated
+    assert info["outcome"] == "success"
+    assert [e["type"] for e in seen][:2] == ["damage", "intervention"]
+    assert env.result()["supervisor"]["interventions"] >= 1
+
+
 def test_reset_with_a_seed_is_that_runs_seed():
     env = lavender.Env("paper_sim", overrides=SHORT)
     a = (drive(env, seed=11), env.result()["trajectory"]["y"])
