@@ -24,6 +24,8 @@ packages=(
   libssl-dev                         # SHA-256 of the files a run reads (libcrypto)
   nlohmann-json3-dev                 # JSON output
   libgtest-dev libgmock-dev          # tests
+  chromium-headless-shell            # a real browser loads report.html in tests/html (report_cli_test)
+  libxml2-utils                      # xmllint: JUnit files checked against tests/evaluation/junit.xsd
   # The Python package (src/python, docs/python.md) for Debian's python3,
   # and its tests.
   python3-dev pybind11-dev python3-numpy python3-pytest

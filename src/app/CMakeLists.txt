@@ -7,9 +7,13 @@ target_link_libraries(lavender PRIVATE lavender_nn)
 # lavender render: the camera (EGL).
 target_sources(lavender PRIVATE cmd_render.cc)
 target_link_libraries(lavender PRIVATE lavender_render)
-# lavender run, merge and regress: the closed loop, its results, shards and their regression.
-target_sources(lavender PRIVATE cmd_regress.cc cmd_run.cc cmd_merge.cc)
-target_link_libraries(lavender PRIVATE lavender_campaign lavender_sim)
+# lavender run, merge, regress and compare: the closed loop, its results, shards, their
+# regression and comparison, and the JUnit XML of each.
+target_sources(lavender PRIVATE cmd_regress.cc cmd_compare.cc cmd_run.cc cmd_merge.cc check_outputs.cc)
+target_link_libraries(lavender PRIVATE lavender_campaign lavender_sim lavender_evaluation)
+# lavender report: a results folder's page again.
+target_sources(lavender PRIVATE cmd_report.cc)
+target_link_libraries(lavender PRIVATE lavender_html)
 # Recorders (ROS bags, videos) and bag replay.
 target_sources(lavender PRIVATE recorders.cc)
 target_link_libraries(lavender PRIVATE lavender_bag lavender_video)

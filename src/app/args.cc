@@ -73,6 +73,12 @@ ArgParser& ArgParser::flag(std::string name, std::string help) {
   return *this;
 }
 
+ArgParser& ArgParser::exit_statuses(std::string ok, std::string failure) {
+  exit_ok_ = std::move(ok);
+  if (!failure.empty()) exit_failure_ = std::move(failure);
+  return *this;
+}
+
 const ArgParser::Spec* ArgParser::find(const std::string& name) const {
   for (const auto& s : options_) {
     if (s.name == name) return &s;
@@ -94,6 +100,8 @@ std::string ArgParser::help() const {
         << (s.kind == Spec::kRepeated ? " (repeatable)" : "") << "\n      " << s.help << "\n";
   }
   out << "  --help\n      this text\n";
+  out << "\nexit status:\n  0  " << exit_ok_ << "\n  1  " << exit_failure_
+      << "\n  2  bad input (a file, a key, an option or a value), named in the message\n";
   return out.str();
 }
 

@@ -36,6 +36,10 @@ class ArgParser {
   ArgParser& option(std::string name, std::string metavar, std::string help);    // --name VALUE, once
   ArgParser& repeated(std::string name, std::string metavar, std::string help);  // --name VALUE, many
   ArgParser& flag(std::string name, std::string help);                           // --name
+  // What exit statuses 0 and 1 mean for this command; --help lists them with
+  // 2 (bad input), which is every command's. Without `failure`, 1 is an
+  // internal error only.
+  ArgParser& exit_statuses(std::string ok, std::string failure = "");
   // Throws InputError on an unknown option, a missing value or a missing
   // positional argument. Returns nullopt after printing help for --help.
   std::optional<Args> parse(const std::vector<std::string>& argv) const;
@@ -52,6 +56,8 @@ class ArgParser {
   };
   const Spec* find(const std::string& name) const;
   std::string command_, summary_;
+  std::string exit_ok_ = "done";
+  std::string exit_failure_ = "an internal error (a defect, or the system refused something)";
   std::vector<Spec> options_;
   std::vector<Positional> positionals_;
   bool variadic_ = false;  // the last positional takes any number >= 1

@@ -184,6 +184,7 @@ int cmd_dataset(const Argv& argv) {
           .option("--frames-per-field", "N", "frames from each generated field (default 20)")
           .option("--lighting", "LIST", "lighting kinds to draw from, comma-separated (default nominal,low_sun,overcast,passing_clouds)")
           .flag(io::kReplaceFlag, kReplaceHelp)
+          .exit_statuses("the dataset is written")
           .parse(argv);
   if (!args) return kExitOk;
   std::vector<std::string> worlds;

@@ -69,6 +69,7 @@ int cmd_eval_seg(const Argv& argv) {
           .option("--pictures", "N", "number of pictures with --out (default 6)")
           .option("--threads", "N", "torch threads (default 1)")
           .flag(io::kReplaceFlag, kReplaceHelp)
+          .exit_statuses("the scores are printed")
           .parse(argv);
   if (!args) return kExitOk;
   const std::string segmenter = args->value_or("--segmenter", "nn");

@@ -41,7 +41,8 @@ int cmd_field(const Argv& argv) {
       .option("--seed", "N", "generator seed (default 1)")
       .option("--assets", "DIR", "assets folder with plants/models.yaml (default: beside WORLD or its folder, else on the search path)")
       .repeated("--set", "KEY=VALUE", "override a key of the world spec, e.g. rows.count=3 (no 'world.' before it)")
-      .flag(io::kReplaceFlag, kReplaceHelp);
+      .flag(io::kReplaceFlag, kReplaceHelp)
+      .exit_statuses("field.json and field.png are written");
   const auto args = parser.parse(argv);
   if (!args) return kExitOk;
   const std::filesystem::path world = config::find_cli_path(args->positional()[0], "WORLD", "world file");

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "args.h"
+#include "check_outputs.h"
 #include "commands.h"
 #include "output.h"
 #include "lavender/common/error.h"
@@ -44,6 +45,9 @@ int cmd_merge(const Argv& argv) {
           .positionals("SHARD", "a folder written by lavender run --shard K/N")
           .option("--out", "DIR", "where the merged results go (required)")
           .flag(io::kReplaceFlag, kReplaceHelp)
+          .option("--junit", "FILE", "also write JUnit XML to FILE: a test case per merged run (docs/evaluation.md#junit-xml)")
+          .exit_statuses("the shards are merged",
+                          "runs are missing or in two folders (nothing written), a run ended in error, or an internal error")
           .parse(argv);
   if (!args) return kExitOk;
   if (!args->value("--out")) throw InputError("lavender merge: --out DIR is required");
@@ -77,6 +81,7 @@ int cmd_merge(const Argv& argv) {
     for (sim::RunResult& r : variants[v].runs) r.trajectory = {};
   }
   if (outline.swept()) printed = sim::write_sweep_reports(out, variants);
+  write_junit_option(*args, evaluation::junit_runs_in(out, "merge"), "lavender merge");
   std::cout << printed;
   std::cerr << "lavender merge: " << outline.name << ": " << count_of(static_cast<long long>(merge.runs.size()), "run") << " from "
             << count_of(static_cast<long long>(shards.size()), "shard folder") << " into " << out.string() << "\n";

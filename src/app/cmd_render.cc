@@ -110,6 +110,7 @@ int cmd_render(const Argv& argv) {
                     "override a key: camera.*, lighting.* and render.* go to the camera,\n"
                     "      anything else to the world spec (e.g. camera.width=640, rows.count=4)")
           .flag(io::kReplaceFlag, kReplaceHelp)
+          .exit_statuses("the frame's files are written")
           .parse(argv);
   if (!args) return kExitOk;
   const auto out = args->value("--out");

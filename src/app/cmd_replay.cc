@@ -185,6 +185,7 @@ int cmd_replay(const Argv& argv) {
                                 "how masks are made (default: perception.segmenter, nn; torchscript: perception.torchscript.*)")
                         .option("--overlay", "DIR", "write a picture of each frame's decision there")
                         .flag(io::kReplaceFlag, "replace what the --overlay folder holds")
+                        .exit_statuses("every frame was replayed")
                         .parse(argv);
   if (!args) return kExitOk;
 
@@ -265,6 +266,7 @@ int cmd_export_bag(const Argv& argv) {
                         .positional("BAG", "a ROS 1 bag")
                         .option("--out", "DIR", "the folder to write (created; one that holds anything is refused)")
                         .flag(io::kReplaceFlag, kReplaceHelp)
+                        .exit_statuses("the frames are written")
                         .parse(argv);
   if (!args) return kExitOk;
   const auto out = args->value("--out");

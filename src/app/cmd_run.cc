@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "args.h"
+#include "check_outputs.h"
 #include "commands.h"
 #include "lavender/common/error.h"
 #include "lavender/campaign/campaign.h"
@@ -37,6 +38,10 @@ int cmd_run(const Argv& argv) {
           .flag("--video", "record each run as a video, run.mp4 in its folder (loop.record_video=true)")
           .option("--shard", "K/N",
                   "run only the K-th of N parts of the run list, and write shard.json; join the parts with lavender merge")
+          .option("--junit", "FILE", "also write JUnit XML to FILE: a test case per run, a failure for a failed run, an error\n"
+                  "      for one that could not be carried out (docs/evaluation.md#junit-xml)")
+          .exit_statuses("every run was carried out (runs that failed, a collision say, are results: see --junit)",
+                          "a run could not be carried out (outcome error), or an internal error")
           .parse(argv);
   if (!args) return kExitOk;
 
@@ -58,6 +63,7 @@ int cmd_run(const Argv& argv) {
 
   const campaign::ScenarioOutcome done = campaign::run_scenario(
       request, nn::make_segmenter, [](const std::string& line) { std::cerr << "lavender run: " << line << "\n"; });
+  write_junit_option(*args, evaluation::junit_runs_in(done.out, "run"), "lavender run");
   std::cout << done.campaign.printed;
   char line[64];
   std::snprintf(line, sizeof line, "lavender run: done in %.1f s\n", done.campaign.wall_s);

@@ -81,6 +81,7 @@ int cmd_train(const Argv& argv) {
           .flag("--resume", "continue from MODEL.ckpt if it exists")
           .flag(io::kReplaceFlag, "replace MODEL, MODEL.ckpt and MODEL.json where they exist (without it, or\n"
                                   "      --resume, an existing one is refused)")
+          .exit_statuses("the model is written")
           .parse(argv);
   if (!args) return kExitOk;
   const auto data = args->value("--data");

@@ -17,6 +17,8 @@ const std::vector<Command>& commands() {
       {"export-bag", "write a ROS bag's camera frames as a replay folder", cmd_export_bag},
       {"merge", "join the folders of a sharded run (run --shard K/N) into one result", cmd_merge},
       {"regress", "compare results with a baseline; exit 1 when they regressed", cmd_regress},
+      {"compare", "compare a candidate's results with a base's, run by run; exit 1 when a threshold failed", cmd_compare},
+      {"report", "make a results folder's report.html again (one self-contained page)", cmd_report},
       {"render", "render one RGB-D frame with exact labels at a pose in a field", cmd_render},
       {"train", "train the segmentation network on a dataset folder", cmd_train},
       {"eval-seg", "score a segmentation model on a dataset folder", cmd_eval_seg},

@@ -7,10 +7,10 @@
 # (src/campaign).
 lavender_module(sim_results
   FOLDER sim
-  HEADERS result.h metrics.h report.h plots.h regress.h sweep_report.h outline.h plan_reports.h provenance.h
-  SOURCES result.cc metrics.cc report.cc plots.cc regress.cc sweep_report.cc outline.cc plan_reports.cc provenance.cc
+  HEADERS result.h metrics.h report.h plots.h sweep_report.h outline.h plan_reports.h provenance.h
+  SOURCES result.cc metrics.cc report.cc plots.cc sweep_report.cc outline.cc plan_reports.cc provenance.cc
   DEPS lavender_field lavender_geometry lavender_common nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
-  PRIVATE_DEPS lavender_io opencv_imgproc)
+  PRIVATE_DEPS lavender_io lavender_html opencv_imgproc)
 lavender_module(sim
   FOLDER sim
   HEADERS scenario.h run_plan.h world.h monitors.h latency_queue.h odometry.h controller_camera.h driver.h course.h

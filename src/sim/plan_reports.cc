@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "lavender/html/results_report.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/sim/plots.h"
@@ -24,6 +25,7 @@ std::string write_variant_reports(const PlanOutline& outline, const fs::path& ou
     if (r.trajectory.empty() && fs::exists(csv)) r.trajectory = read_trajectory_csv(csv);
   }
   io::write_bgr(dir / "trajectories.png", plot_scenario(results));
+  html::write_results_report(dir);  // last: from the files above and the runs' own
   return table;
 }
 
@@ -31,6 +33,7 @@ std::string write_sweep_reports(const fs::path& out, const std::vector<VariantRe
   const std::string csv = sweep_csv(variants);
   io::write_file_atomic(out / "sweep.csv", csv);
   for (const auto& [name, picture] : sweep_plots(variants)) io::write_bgr(out / name, picture);
+  html::write_results_report(out);
   return csv;
 }
 

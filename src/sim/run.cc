@@ -216,10 +216,9 @@ void record(RunState& run) {
 // began or the last intervention), with nothing on its way to the wheels
 // and a driver that starts afresh.
 void RunState::put_back(const Verdict& failure) {
-  RunState& run = *this;
   const Supervisor& supervisor = *supervisor_;
-  SupervisorResult& log = *run.result_.supervisor;
-  const std::vector<Sample>& trajectory = run.result_.trajectory;
+  SupervisorResult& log = *result_.supervisor;
+  const std::vector<Sample>& trajectory = result_.trajectory;
   const Sample& now = trajectory.back();
   std::size_t first = trajectory.size() - 1;
   const std::size_t floor = log.interventions.empty() ? 0 : log.interventions.back().sample;
@@ -231,13 +230,13 @@ void RunState::put_back(const Verdict& failure) {
       reached_t_s = trajectory[i].t_s;
     }
   }
-  const geometry::Polyline2& line = run.course_->centerline();
+  const geometry::Polyline2& line = course_->centerline();
   const double length = line.length();
   Intervention i;
   i.t_s = now.t_s;
   i.reason = outcome_name(failure.outcome);
   i.leg = now.leg;
-  i.corridor = run.course_->corridors().at(static_cast<std::size_t>(now.leg));
+  i.corridor = course_->corridors().at(static_cast<std::size_t>(now.leg));
   i.x = now.pose.x;
   i.y = now.pose.y;
   i.s_m = now.s_m;
@@ -245,20 +244,19 @@ void RunState::put_back(const Verdict& failure) {
   i.resumed_s_m = std::min(i.reached_s_m + supervisor.params().skip_m, length);
   i.time_lost_s = now.t_s - reached_t_s;
   i.sample = trajectory.size();
-  run.result_.events.push_back({now.t_s, "intervention", {{"count", supervisor.interventions()}, {"reason", i.reason},
+  result_.events.push_back({now.t_s, "intervention", {{"count", supervisor.interventions()}, {"reason", i.reason},
                                                           {"detail", failure.detail}, {"x", i.x}, {"y", i.y},
                                                           {"s_m", i.s_m}, {"resumed_s_m", i.resumed_s_m},
                                                           {"time_lost_s", i.time_lost_s}, {"leg", i.leg}}});
   log.interventions.push_back(i);
 
-  set_down(*run.physics_, pose_on_line(line, i.resumed_s_m, 0.0, 0.0), run.params_.physics.rate_hz);
-  run.commands_.clear();
-  run.in_force_ = {};
-  run.physics_->set_command(run.in_force_);
-  run.decision_ = {};
-  run.course_->driver().reset();
+  set_down(*physics_, pose_on_line(line, i.resumed_s_m, 0.0, 0.0), params_.physics.rate_hz);
+  commands_.clear();
+  in_force_ = {};
+  physics_->set_command(in_force_);
+  decision_ = {};
+  course_->driver().reset();
 }
-
 
 void monitor(RunState& run) {
   enter(run.next_, Stage::kMonitor, Stage::kSense);

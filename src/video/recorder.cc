@@ -100,9 +100,12 @@ class VideoRecorder final : public sim::RunRecorder {
     const field::Field& field = run.world().field;
     const double pad_x = run.params().coverage ? field.headland_m : 0.5;
     top_ = std::make_unique<TopView>(field, run.course().corridors(), pad_x, decision.height);
-    if (!writer_.open(part_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                      run.params().loop.camera_rate_hz, size_)) {
-      throw std::runtime_error(part_.string() + ": OpenCV's FFmpeg backend cannot write mp4v video");
+    // H.264, which browsers play (the results' report.html shows it);
+    // MPEG-4 Part 2 where FFmpeg has no H.264 encoder.
+    const double fps = run.params().loop.camera_rate_hz;
+    if (!writer_.open(part_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size_) &&
+        !writer_.open(part_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size_)) {
+      throw std::runtime_error(part_.string() + ": OpenCV's FFmpeg backend can write neither H.264 nor mp4v video");
     }
   }
 

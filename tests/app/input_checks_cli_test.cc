@@ -116,7 +116,7 @@ TEST(InputChecksCli, MessagesBlameWhatTheUserChanged) {
   expect_bad("run coverage_smoke --set world.rows.headland_m=3 --out " + (dir / "c").string(),
              "entry_offset_m + min_approach_m");
   expect_bad("regress " + kSource + "/results/baseline/smoke/table.md " + kSource + "/results/baseline/smoke",
-             "lavender regress takes a results folder, its summary.json or its table.csv, not a .md file");
+             "lavender regress and compare take a results folder, its summary.json or its table.csv, not a .md file");
   expect_bad("run " + kSmoke + " --set robot.urdf=" + kSmoke, "not a URDF: no XML element in the file");
   expect_bad("run " + kSmoke + " --set perception.segmenter=nn --set perception.model=" + kSmoke,
              "not a readable model file (not a zip archive, as lavender train writes: it is a text file)");

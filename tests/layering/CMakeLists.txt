@@ -25,3 +25,9 @@ layering_probe(AnUndeclaredIncludeDoesNotCompile undeclared_include.cc lavender_
 layering_probe(TheCampaignSeesTheLoopAndTheResults campaign_sees_the_loop.cc lavender_campaign)
 layering_probe(TheLoopSeesNoCampaign loop_sees_no_campaign.cc lavender_sim MISSING lavender/campaign/plan.h)
 layering_probe(TheResultsSeeNoLoop results_see_no_loop.cc lavender_sim_results MISSING lavender/sim/run.h)
+# HTML pages sit below the results, which make them (report.html).
+layering_probe(ThePagesSeeNoResults pages_see_no_results.cc lavender_html MISSING lavender/sim/result.h)
+# The evaluation (regress, compare, JUnit) reads results from their files:
+# it builds on the results alone, neither on the loop nor on the campaign.
+layering_probe(TheEvaluationSeesNoLoop evaluation_sees_no_loop.cc lavender_evaluation MISSING lavender/sim/run.h)
+layering_probe(TheEvaluationSeesNoCampaign evaluation_sees_no_campaign.cc lavender_evaluation MISSING lavender/campaign/plan.h)

@@ -1,5 +1,4 @@
 lavender_test(report_test SOURCES report_test.cc DEPS lavender_sim_results lavender_io lavender_testing GTest::gmock)
-lavender_test(regress_test SOURCES regress_test.cc DEPS lavender_sim_results lavender_io lavender_testing GTest::gmock)
 lavender_test(sweep_report_test SOURCES sweep_report_test.cc DEPS lavender_sim_results opencv_imgcodecs)
 lavender_test(plots_test SOURCES plots_test.cc DEPS lavender_sim_results lavender_io opencv_imgcodecs)
 lavender_test(metrics_test SOURCES metrics_test.cc DEPS lavender_sim_results)

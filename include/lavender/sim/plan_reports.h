@@ -1,7 +1,9 @@
 // The files a plan's results make besides the runs' own (report.h): per
-// variant summary.json, table.md, table.csv and trajectories.png, and for a
-// sweep sweep.csv and its plots. Written the same way by `lavender run` and
-// by `lavender merge`, so that merged shards equal one unsharded run.
+// variant summary.json, table.md, table.csv, trajectories.png and
+// report.html, and for a sweep sweep.csv, its plots and its report.html
+// (html/results_report.h: made from the files written before it). Written
+// the same way by `lavender run` and by `lavender merge`, so that merged
+// shards equal one unsharded run.
 #pragma once
 
 #include <filesystem>
@@ -21,7 +23,7 @@ namespace lavender::sim {
 std::string write_variant_reports(const PlanOutline& outline, const std::filesystem::path& out,
                                   std::size_t variant, std::vector<RunResult>& results, double wall_seconds);
 
-// sweep.csv and sweep_<key>.png under `out`; returns sweep.csv's text.
+// sweep.csv, sweep_<key>.png and report.html under `out`; returns sweep.csv's text.
 std::string write_sweep_reports(const std::filesystem::path& out, const std::vector<VariantResult>& variants);
 
 }  // namespace lavender::sim

@@ -1,5 +1,6 @@
-// A run as a video (run.mp4 in the run's folder, MPEG-4 Part 2 'mp4v' through
-// OpenCV's FFmpeg backend, at the camera rate): per camera frame, the
+// A run as a video (run.mp4 in the run's folder, H.264 'avc1' through OpenCV's
+// FFmpeg backend (libx264), or MPEG-4 Part 2 'mp4v' where FFmpeg has no H.264
+// encoder, at the camera rate): per camera frame, the
 // decision's picture as `lavender replay --overlay` draws it (the frame with
 // the mask and the depth cut tinted, the chosen gap, the histogram, d, v and
 // omega) beside a top view of the corridor with the path so far. Written as

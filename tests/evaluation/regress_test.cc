@@ -1,23 +1,29 @@
 // regress.h and `lavender regress`: RMSE rises beyond and within the
-// tolerance, lost successes, every input form, and bad files.
-#include "lavender/sim/regress.h"
+// tolerance, lost successes, every input form, bad files, test cases that
+// differ (refused) and settings that differ (listed), sweeps variant by
+// variant, coverage runs corridor by corridor, plants damaged.
+#include "lavender/evaluation/regress.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "cli.h"
-#include "fake_runs.h"
+#include "../sim/fake_runs.h"
 #include "lavender/common/error.h"
 #include "lavender/io/files.h"
 #include "lavender/sim/report.h"
 
-namespace lavender::sim {
+namespace lavender::evaluation {
 namespace {
+
+using sim::Outcome;
+using sim::RunResult;
+using sim::write_batch_files;
 
 using ::testing::HasSubstr;
 using lavender::testing::run_lavender;
 using lavender::testing::ScratchDir;
-using testing::fake_run;
+using sim::testing::fake_run;
 
 std::vector<RunResult> runs_with(double r1, double r2, double r3) {
   // No trajectories: the results files do not need them.
@@ -78,10 +84,17 @@ TEST_F(Regress, LostSuccessRegressesEvenWithBetterRmse) {
   EXPECT_THAT(rep.rows[2].verdict, HasSubstr("now fails (collision)"));
   EXPECT_TRUE(rep.rows[4].regressed);  // success rate 1 -> 2/3
   EXPECT_THAT(rep.text, HasSubstr("2/3 (67 %)"));
-  // A success-rate tolerance covers the rate, not the run that now fails.
+  // --tol-success means what it says for the matched runs too: a drop of
+  // 1/3 within 0.5 lets the run that now fails pass, listed as failing.
   const auto tolerant = regress(dir / "base", dir / "cur", {.tol_rmse_m = 0.01, .tol_success = 0.5});
   EXPECT_FALSE(tolerant.rows[4].regressed);
-  EXPECT_TRUE(tolerant.regressed);
+  EXPECT_FALSE(tolerant.rows[2].regressed);
+  EXPECT_THAT(tolerant.rows[2].verdict, HasSubstr("now fails (collision), within --tol-success"));
+  EXPECT_FALSE(tolerant.regressed);
+  // A drop past the tolerance flags both the rate and the run.
+  const auto strict = regress(dir / "base", dir / "cur", {.tol_rmse_m = 0.01, .tol_success = 0.2});
+  EXPECT_TRUE(strict.rows[4].regressed);
+  EXPECT_TRUE(strict.rows[2].regressed);
 }
 
 TEST_F(Regress, TableCsvAndSummaryJsonAgree) {
@@ -104,7 +117,18 @@ TEST_F(Regress, RunsMatchedByIdAndMissingRunsRegress) {
   cur.erase(cur.begin() + 1);  // run_1 gone
   cur.push_back(fake_run(7, 0.2, 8, true, Outcome::kSuccess, 0.5));
   write("cur", cur);
-  const auto rep = regress(dir / "base", dir / "cur", {});
+  // Other runs are other test cases: refused, naming the file and the rule, unless asked.
+  try {
+    regress(dir / "base", dir / "cur", {});
+    ADD_FAILURE() << "different runs compared";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr((dir / "cur" / "summary.json").string()));
+    EXPECT_THAT(e.what(), HasSubstr("not the same test cases"));
+    EXPECT_THAT(e.what(), HasSubstr("runs (ids and seeds)"));
+    EXPECT_THAT(e.what(), HasSubstr("--allow-different-cases"));
+  }
+  const auto rep = regress(dir / "base", dir / "cur", {.allow_different_cases = true});
+  EXPECT_THAT(rep.text, HasSubstr("test cases: DIFFERENT, compared anyway"));
   EXPECT_TRUE(rep.rows[1].regressed);
   EXPECT_THAT(rep.rows[1].verdict, HasSubstr("missing"));
   EXPECT_EQ(rep.rows[3].verdict, "new");
@@ -126,7 +150,7 @@ TEST_F(Regress, BadFilesNameTheFile) {
   io::write_file_atomic(dir / "zero.csv", "");
   expect_error(dir / "zero.csv", "the file is empty");
   std::filesystem::create_directories(dir / "empty");
-  expect_error(dir / "empty", "holds neither summary.json nor table.csv");
+  expect_error(dir / "empty", "holds neither summary.json, sweep.csv nor table.csv");
   io::write_file_atomic(dir / "bad.json", "{\"runs\": 3");
   expect_error(dir / "bad.json", "not valid JSON");
   io::write_file_atomic(dir / "huge.json", "{\"runs\": 1e999999}");  // beyond a double (found by tests/fuzz/)
@@ -167,4 +191,4 @@ TEST_F(Regress, CliExitsOneOnRegressionZeroWhenFineTwoOnBadInput) {
 }
 
 }  // namespace
-}  // namespace lavender::sim
+}  // namespace lavender::evaluation
