@@ -12,14 +12,18 @@ set -euo pipefail
 binary=$1 seeds=$2 work=$3 budget=$4
 shift 4
 # A fixed number of runs is the same inputs every time only without what
-# varies between processes: libFuzzer's timed reload of the corpus, and the
+# varies between processes: libFuzzer's timed reload of the corpus; the
 # addresses (ASan's and the loaders' pointer comparisons feed the mutator),
-# which setarch -R fixes where the system allows it.
+# which setarch -R fixes where the system allows it; and the caller's
+# environment: the locale alone (LANG=C.UTF-8 or none) changes how the
+# loaders' parsers classify bytes above 127, and so which inputs the
+# mutator keeps. The target runs in one fixed environment.
 launcher=()
 case "$budget" in
   runs=*)
     limit=(-runs="${budget#runs=}" -seed=1 -reload=0)
-    if setarch -R true 2>/dev/null; then launcher=(setarch -R); fi ;;
+    launcher=(env -i PATH=/usr/bin:/bin HOME=/nonexistent LC_ALL=C)
+    if setarch -R true 2>/dev/null; then launcher=(setarch -R "${launcher[@]}"); fi ;;
   *) limit=(-max_total_time="$budget") ;;
 esac
 name=$(basename "$binary")
