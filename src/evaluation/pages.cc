@@ -108,7 +108,12 @@ void write_compare_page(const CompareReport& report, const std::filesystem::path
   html::Table groups({"group", "runs", "both succeeded", "lost", "gained", "both failed", "McNemar p",
                       "RMSE base [m]", "RMSE candidate [m]", "difference [m]", "interval [m]"});
   groups.numeric({1, 2, 3, 4, 5, 6, 7, 8, 9});
-  for (const PairedGroup& g : report.groups) {
+  // The whole first ("all runs", or a sweep's "all variants", which comes last), then each variant.
+  std::vector<const PairedGroup*> order;
+  if (!report.groups.empty()) order.push_back(&report.groups.back());
+  for (std::size_t k = 0; k + 1 < report.groups.size(); ++k) order.push_back(&report.groups[k]);
+  for (const PairedGroup* group : order) {
+    const PairedGroup& g = *group;
     const auto& d = g.rmse_difference;
     // Worse: more runs lost than gained, or an interval wholly above 0; better: the reverse.
     const bool worse = g.lost > g.gained || (d && d->lo > 0);
