@@ -102,7 +102,9 @@ void check_cells(const fs::path& out, bool coverage) {
     check_run(out / id / "run_00_seed_1", coverage, false);
     if (!coverage) interventions += check_run(out / id / "run_01_seed_2", coverage, true);
   }
-  if (!coverage) EXPECT_GE(interventions, 8) << "most supervised cells' robots are put back at least once";
+  if (!coverage) {
+    EXPECT_GE(interventions, 8) << "most supervised cells' robots are put back at least once";
+  }
 }
 
 TEST(FeatureMatrix, OneRowCellsRunShardMergeAndResume) {

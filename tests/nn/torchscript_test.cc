@@ -71,7 +71,9 @@ TEST(TorchScriptSegmenter, TheColourBaselineAsTorchScriptGivesItsMasksPixelForPi
       expect_same_mask(ts.segment(frame_of(toy)), builtin.segment(frame_of(toy)), "toy frame " + std::to_string(i));
       const cv::Mat random = noise(224, 224, 100 + i);
       const cv::Mat expected = builtin.segment(frame_of(random));
-      if (opening == 1) EXPECT_GT(cv::countNonZero(expected), 1000);
+      if (opening == 1) {
+        EXPECT_GT(cv::countNonZero(expected), 1000);
+      }
       expect_same_mask(ts.segment(frame_of(random)), expected, "noise frame " + std::to_string(i));
     }
   }
