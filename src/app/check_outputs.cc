@@ -1,5 +1,7 @@
 #include "check_outputs.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -20,6 +22,16 @@ std::optional<std::filesystem::path> output_file(const Args& args, const char* n
 }
 
 }  // namespace
+
+double tolerance(const Args& args, const std::string& name, double fallback, double max) {
+  const double v = args.double_value_or(name, fallback);
+  if (!std::isfinite(v) || v < 0 || v > max) {
+    char bound[48] = "";
+    if (std::isfinite(max)) std::snprintf(bound, sizeof bound, " and <= %g", max);
+    throw InputError(name + ": must be a finite number >= 0" + bound + ", got " + *args.value(name));
+  }
+  return v;
+}
 
 std::optional<std::filesystem::path> html_option(const Args& args) { return output_file(args, "--html"); }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,11 @@ namespace lavender::app {
 
 inline constexpr const char* kJunitHelp = "also write the verdicts as JUnit XML (docs/evaluation.md#junit-xml) to FILE";
 inline constexpr const char* kHtmlHelp = "also write the report as one self-contained HTML page, what changed highlighted, to FILE";
+
+// A tolerance option's value: finite and >= 0, and <= max when given (a
+// fraction: 1); `fallback` when the option is absent. InputError otherwise.
+double tolerance(const Args& args, const std::string& name, double fallback,
+                 double max = std::numeric_limits<double>::infinity());
 
 // --html FILE's file, when given, its folder made if missing.
 std::optional<std::filesystem::path> html_option(const Args& args);

@@ -40,11 +40,7 @@ int cmd_compare(const Argv& argv) {
           .parse(argv);
   if (!args) return kExitOk;
   evaluation::CompareOptions options;
-  if (args->value("--max-success-drop")) {
-    const double v = args->double_value_or("--max-success-drop", 0);
-    if (!(v >= 0 && v <= 1)) throw InputError("--max-success-drop: must be between 0 and 1, got " + *args->value("--max-success-drop"));
-    options.max_success_drop = v;
-  }
+  if (args->value("--max-success-drop")) options.max_success_drop = tolerance(*args, "--max-success-drop", 0, 1);
   if (args->value("--max-rmse-rise")) {
     const double v = args->double_value_or("--max-rmse-rise", 0);
     if (!std::isfinite(v)) throw InputError("--max-rmse-rise: must be a finite number, got " + *args->value("--max-rmse-rise"));

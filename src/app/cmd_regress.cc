@@ -10,19 +10,6 @@
 #include "lavender/evaluation/regress.h"
 
 namespace lavender::app {
-namespace {
-
-// A tolerance option's value: finite and >= 0 (and <= max when given).
-double tolerance(const Args& args, const std::string& name, double fallback, double max = INFINITY) {
-  const double v = args.double_value_or(name, fallback);
-  if (!std::isfinite(v) || v < 0 || v > max) {
-    throw InputError(name + ": must be a finite number >= 0" + (std::isfinite(max) ? " and <= 1" : std::string()) +
-                     ", got " + *args.value(name));
-  }
-  return v;
-}
-
-}  // namespace
 
 int cmd_regress(const Argv& argv) {
   const auto args =

@@ -25,7 +25,6 @@ RowCourse::RowCourse(const World& world, const RunPlan& plan, std::unique_ptr<Dr
       centerline_(corridor_of(world, plan).centerline),
       row_length_m_(centerline_.length()),
       rmse_spacing_m_(plan.params.loop.rmse_spacing_m),
-      monitors_params_(plan.params.monitors),
       monitors_(plan.params.monitors, row_length_m_, ticks_of(plan.params.monitors.time_limit_s, plan.params.physics)) {}
 
 std::optional<Verdict> RowCourse::judge(const TickReading& reading, const physics::RobotState&, RunResult& so_far) {
@@ -35,8 +34,7 @@ std::optional<Verdict> RowCourse::judge(const TickReading& reading, const physic
         {reading.t_s, "end_of_row", {{"s_m", reading.s_m}, {"distance_to_end_m", verdict->distance_to_end_m}}});
   }
   if (verdict && supervisor_.takes(*verdict)) {
-    // The robot goes back on the line: the row's monitors start afresh (the time limit is the run's).
-    monitors_ = Monitors(monitors_params_, row_length_m_, monitors_.limit_ticks(), reading.t_s);
+    monitors_.restart(reading.t_s);  // the robot goes back on the line
     return std::nullopt;
   }
   return verdict;

@@ -137,8 +137,7 @@ class CoverageCourse final : public Course {
     }
     if (!row_verdict) return std::nullopt;
     if (supervisor_.takes(*row_verdict)) {
-      // The robot goes back on the line: the corridor's monitors start afresh (the time limit is the run's).
-      monitors_ = Monitors(monitor_params_, row_length_m_, monitors_.limit_ticks(), r.t_s);
+      monitors_.restart(r.t_s);  // the robot goes back on the line
       return std::nullopt;
     }
     const MissionPhase where = phase_;

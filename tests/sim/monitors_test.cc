@@ -167,6 +167,32 @@ TEST(Monitors, StuckIsJudgedFromTheWindowsLengthOn) {
   expect_verdict(m.check(still(2)), Check::kStuck, Outcome::kStuck, "");
 }
 
+TEST(Monitors, ARestartJudgesStuckAndRowLostFromItsTimeButKeepsTheTimeLimit) {
+  Monitors m = monitors();
+  auto still = [](double t) {
+    TickReading r = at(t);
+    r.s_m = 0;
+    r.row_seen = false;
+    return r;
+  };
+  ASSERT_EQ(check(m, still(0.25)), std::nullopt);
+  ASSERT_EQ(check(m, still(1.75)), Check::kRowLost);  // 1.5 s from the first frame without the row
+  m.restart(1.75);  // the supervisor put the robot back
+  // Neither row lost (from 2.0 on) nor stuck (a 2 s window from 1.75) before 3.5 s.
+  for (double t = 2.0; t < 3.5; t += 0.25) ASSERT_EQ(check(m, still(t)), std::nullopt) << t;
+  EXPECT_EQ(check(m, still(3.5)), Check::kRowLost) << "1.5 s of no row counted from the first frame after the restart";
+  m.restart(3.5);
+  // Driving on from there, the run's limit (tick 40, 10 s) still ends it, not 40 ticks after the restart.
+  for (double t = 3.75; t < 10; t += 0.25) {
+    TickReading r = at(t);
+    r.s_m = 0.5 * t;
+    ASSERT_EQ(check(m, r), std::nullopt) << t;
+  }
+  TickReading last = at(10);
+  last.s_m = 5;
+  EXPECT_EQ(check(m, last), Check::kTimeLimit);
+}
+
 TEST(Monitors, StuckProgressAtTheThresholdIsNotStuck) {
   auto reading = [](double t, double s) {
     TickReading r = at(t);

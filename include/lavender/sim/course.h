@@ -70,7 +70,6 @@ class RowCourse final : public Course {
   geometry::Polyline2 centerline_;
   double row_length_m_ = 0;
   double rmse_spacing_m_ = 0;
-  MonitorParams monitors_params_;
   Monitors monitors_;
 };
 

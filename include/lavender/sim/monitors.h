@@ -80,6 +80,9 @@ class Monitors {
   // Readings come one a tick, in order. nullopt: the run goes on.
   std::optional<Verdict> check(const TickReading& reading);
   std::int64_t limit_ticks() const { return limit_ticks_; }
+  // The same row's monitors from `start_t_s` on, as if the row began then
+  // (the supervisor put the robot back); the time limit stays the run's.
+  void restart(double start_t_s) { *this = Monitors(params_, row_length_m_, limit_ticks_, start_t_s); }
 
  private:
   bool row_lost(double t_s, bool row_seen);
