@@ -10,7 +10,7 @@ namespace {
 void BM_GenerateTuscaniaA(benchmark::State& state) {
   const std::filesystem::path repo = LAVENDER_SOURCE_DIR;
   const auto spec = lavender::field::load_world(repo / "worlds/tuscania_a.yaml");
-  const auto catalog = lavender::field::load_models(repo / "assets");
+  const auto catalog = lavender::field::read_catalogue(repo / "assets" / lavender::field::kShippedCatalogue);
   std::uint64_t seed = 1;
   for (auto _ : state) {
     auto field = lavender::field::generate_field(spec, seed++, catalog);

@@ -12,9 +12,16 @@
 // a frame on a shared machine.
 // BM_RenderFrameDepthModel, BM_DepthModelExtraCost and BM_D435Model take
 // --benchmark_repetitions (9 for the figures in docs/sensors.md).
+// BM_RenderFrameMaterial is the 224 x 224 frame with shadows over the same
+// triangles: the shipped meshes (material:0), the same with planar uvs and a
+// 256 x 256 texture (material:1), and with that texture's holes cut out
+// (material:2; target: textured at most 1.3 x untextured), run with
+// --benchmark_filter=Material --benchmark_repetitions=9
+// --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -66,9 +73,9 @@ Eigen::Isometry3d pose_at(const World& w, long frame) {
   return render::base_pose_on_terrain(w.field.terrain, {p.x(), p.y(), std::atan2(t.y(), t.x())});
 }
 
-// Frames along pose_at's poses, one a loop iteration, with the counters.
-void render_frames(benchmark::State& state, const render::CameraParams& camera, const render::Lighting& lighting,
-                   render::RenderOutputs outputs) {
+// Frames of `view` along pose_at's poses, one a loop iteration, with the counters.
+void render_frames(benchmark::State& state, render::View& view, const render::CameraParams& camera,
+                   const render::Lighting& lighting, render::RenderOutputs outputs) {
   World& w = world();
   // The poses first, so the loop times the camera alone.
   std::vector<Eigen::Isometry3d> poses;
@@ -76,12 +83,12 @@ void render_frames(benchmark::State& state, const render::CameraParams& camera, 
   std::uint64_t frame = 0;
   std::int64_t shadow_triangles = 0;
   for (auto _ : state) {
-    render::RgbdFrame f = w.view->render_from_base(poses[frame % poses.size()], camera, lighting, frame, outputs);
+    render::RgbdFrame f = view.render_from_base(poses[frame % poses.size()], camera, lighting, frame, outputs);
     benchmark::DoNotOptimize(f.depth_m.data);
-    shadow_triangles += w.view->last_stats().shadow_triangles;
+    shadow_triangles += view.last_stats().shadow_triangles;
     ++frame;
   }
-  const render::RenderStats& s = w.view->last_stats();
+  const render::RenderStats& s = view.last_stats();
   state.counters["triangles"] = static_cast<double>(s.triangles);
   state.counters["shadow_tris"] = static_cast<double>(shadow_triangles) / static_cast<double>(frame);  // per frame
   state.counters["terrain_tris"] = static_cast<double>(s.terrain_triangles);
@@ -97,7 +104,7 @@ void BM_RenderFrame(benchmark::State& state) {
   // depth_labels: 1 asks for depth and labels only (the oracle segmenter's frame).
   const render::RenderOutputs outputs =
       state.range(3) != 0 ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll;
-  render_frames(state, camera, lighting_params.at(0), outputs);
+  render_frames(state, *world().view, camera, lighting_params.at(0), outputs);
 }
 
 BENCHMARK(BM_RenderFrame)
@@ -120,7 +127,7 @@ void BM_RenderFrameDepthModel(benchmark::State& state) {
   if (state.range(0) != 0) camera.depth_model = "d435";
   const render::RenderOutputs outputs =
       state.range(1) != 0 ? render::RenderOutputs::kDepthLabels : render::RenderOutputs::kAll;
-  render_frames(state, camera, render::LightingParams{}.at(0), outputs);
+  render_frames(state, *world().view, camera, render::LightingParams{}.at(0), outputs);
 }
 
 BENCHMARK(BM_RenderFrameDepthModel)
@@ -129,6 +136,73 @@ BENCHMARK(BM_RenderFrameDepthModel)
     ->Args({1, 0})
     ->Args({0, 1})
     ->Args({1, 1})
+    ->Iterations(240)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->ReportAggregatesOnly(true);
+
+// The world's meshes with planar uvs (1 m of the model's x and z across the
+// texture) and a generated 256 x 256 leafy texture, pale so that the vertex
+// colours still show; with `cut_out` a quarter of its texels are
+// transparent (round holes) and alpha-tested.
+mesh::ModelMeshes textured_meshes(const mesh::ModelMeshes& meshes, bool cut_out) {
+  auto texture = std::make_shared<mesh::Texture>();
+  texture->width = texture->height = 256;
+  texture->source = "generated";
+  for (int y = 0; y < 256; ++y) {
+    for (int x = 0; x < 256; ++x) {
+      const double wave = 0.5 + 0.25 * std::sin(x * 0.21) + 0.25 * std::sin(y * 0.17 + x * 0.05);
+      const auto g = static_cast<std::uint8_t>(200 + 55 * wave);
+      const double hx = (x % 32) - 15.5, hy = (y % 32) - 15.5;
+      const bool hole = cut_out && hx * hx + hy * hy < 0.25 * 32 * 32 / M_PI;
+      const std::uint8_t alpha = hole ? 0 : 255;
+      texture->rgba.insert(texture->rgba.end(), {std::uint8_t(g - 30), g, std::uint8_t(g - 40), alpha});
+    }
+  }
+  texture->has_transparency = cut_out;
+  mesh::Material material;
+  material.name = "leaf";
+  material.base_colour = texture;
+  material.alpha_test = cut_out;
+  mesh::ModelMeshes out = meshes;
+  for (mesh::ModelLevels& levels : out) {
+    for (auto& level : levels) {
+      if (!level) continue;
+      auto m = std::make_shared<mesh::Mesh>(*level);
+      for (const Eigen::Vector3f& p : m->positions) m->uvs.emplace_back(p.x() + p.y(), 1.0f - p.z());
+      m->materials = {material};
+      m->parts = {{0, static_cast<std::uint32_t>(m->indices.size()), 0}};
+      level = m;
+    }
+  }
+  return out;
+}
+
+// The world's field drawn with material 0 (its meshes), 1 (textured) or 2 (cut out).
+render::View& material_view(int material) {
+  World& w = world();
+  if (material == 0) return *w.view;
+  static std::array<std::unique_ptr<render::FieldView>, 2> views;
+  static std::array<mesh::ModelMeshes, 2> meshes;
+  const auto i = std::size_t(material - 1);
+  if (!views[i]) {
+    meshes[i] = textured_meshes(w.meshes, material == 2);
+    views[i] = std::make_unique<render::FieldView>(*w.context, w.field, meshes[i]);
+  }
+  return views[i]->view();
+}
+
+void BM_RenderFrameMaterial(benchmark::State& state) {
+  render_frames(state, material_view(static_cast<int>(state.range(0))), render::CameraParams{},
+                render::LightingParams{}.at(0), render::RenderOutputs::kAll);
+}
+
+BENCHMARK(BM_RenderFrameMaterial)
+    ->ArgNames({"material"})
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
     ->Iterations(240)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()

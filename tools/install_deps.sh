@@ -8,6 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libbullet-dev                      # physics
   libassimp-dev                      # meshes
+  libmeshoptimizer-dev               # levels of detail for catalogue models that bring none
   liburdfdom-dev libtinyxml-dev      # robot description; its XML parser (joints checked first)
   libegl-dev libgl-dev libepoxy-dev  # EGL + OpenGL headers and loader
   libegl-mesa0 libgl1-mesa-dri       # Mesa's EGL and llvmpipe (no GPU needed)

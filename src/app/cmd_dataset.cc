@@ -18,7 +18,7 @@
 #include "lavender/common/rng.h"
 #include "lavender/config/search_path.h"
 #include "lavender/field/generator.h"
-#include "lavender/field/models.h"
+#include "lavender/field/catalogue.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/nn/dataset.h"
@@ -215,7 +215,12 @@ int cmd_dataset(const Argv& argv) {
       lightings.push_back(k);
     }
   }
-  for (const auto& w : worlds) field::load_world(w);  // every world checked before any work
+  // Every world and its models checked before any work.
+  std::vector<field::ModelCatalog> catalogues;
+  for (const auto& w : worlds) {
+    catalogues.push_back(field::catalogue_for_world(field::load_world(w), w));
+    field::check_catalogue_meshes(catalogues.back());
+  }
 
   const std::filesystem::path dir = *out;
   const io::OutputFolder folder(dir, output_rule(*args, "--out " + dir.string()));
@@ -227,15 +232,18 @@ int cmd_dataset(const Argv& argv) {
     Rng field_rng = root.stream("field " + std::to_string(field_number));
     const FieldDraw draw = draw_field(field_rng);
     const std::uint64_t field_seed = field_rng.next_u64() >> 16;  // readable in the index
-    // A drawn stage may not fit a narrow world's pitch; then keep the world's own.
+    // A drawn stage may not fit a narrow world's pitch, and a world with its
+    // own catalogue has its own groups; then keep the world's own.
+    const field::ModelCatalog& catalogue = catalogues[std::size_t(field_number) % worlds.size()];
+    const std::vector<std::string> without_stage(draw.overrides.begin() + 1, draw.overrides.end());
     field::WorldSpec spec;
     try {
       spec = field::load_world(world, draw.overrides);
+      if (!spec.plants.catalogue.empty() || !spec.plants.models.empty()) spec = field::load_world(world, without_stage);
     } catch (const InputError&) {
-      std::vector<std::string> fallback(draw.overrides.begin() + 1, draw.overrides.end());
-      spec = field::load_world(world, fallback);
+      spec = field::load_world(world, without_stage);
     }
-    const field::Field f = field::generate_field(spec, field_seed, field::assets_folder_for(world));
+    const field::Field f = field::generate_field(spec, field_seed, catalogue);
     render::FieldView field_view(context, f, render::load_model_meshes(f));
     render::View& view = field_view.view();
     for (int i = first; i < std::min(frames, first + per_field); ++i) {
@@ -261,6 +269,8 @@ int cmd_dataset(const Argv& argv) {
           {"conditions",
            {{"lighting", kind},
             {"growth_stage", spec.plants.growth_stage},
+            {"catalogue", catalogue.files.front()},
+            {"weeds_catalogue", catalogue.files.back()},
             {"weeds", draw.weeds},
             {"weeds_where", draw.weeds_where},
             {"grass", draw.grass},

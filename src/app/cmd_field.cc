@@ -11,7 +11,7 @@
 #include "lavender/config/visit.h"
 #include "lavender/field/field_io.h"
 #include "lavender/field/generator.h"
-#include "lavender/field/models.h"
+#include "lavender/field/catalogue.h"
 #include "lavender/field/summary.h"
 #include "lavender/field/top_view.h"
 #include "lavender/io/files.h"
@@ -39,7 +39,7 @@ int cmd_field(const Argv& argv) {
   parser.positional("WORLD", "world spec, e.g. worlds/tuscania_a.yaml, or a shipped world by its name (tuscania_a)")
       .option("--out", "DIR", "folder for field.json and field.png (required)")
       .option("--seed", "N", "generator seed (default 1)")
-      .option("--assets", "DIR", "assets folder with plants/models.yaml (default: beside WORLD or its folder, else on the search path)")
+      .option("--assets", "DIR", "assets folder with the shipped catalogue plants/models.yaml (default: beside WORLD or its folder, else on the search path)")
       .repeated("--set", "KEY=VALUE", "override a key of the world spec, e.g. rows.count=3 (no 'world.' before it)")
       .flag(io::kReplaceFlag, kReplaceHelp)
       .exit_statuses("field.json and field.png are written");
@@ -56,7 +56,8 @@ int cmd_field(const Argv& argv) {
   const io::OutputRule rule = output_rule(*args, "--out " + dir.string());
   io::check_output_folder(dir, rule);
   const field::WorldSpec spec = field::load_world(world, world_spec_sets(args->values("--set"), "field"));
-  const field::ModelCatalog catalog = field::load_models(assets);
+  const field::ModelCatalog catalog = field::catalogue_for_world(spec, world, assets);
+  field::check_catalogue_meshes(catalog);
   const field::Field f = field::generate_field(spec, seed, catalog);
 
   const io::OutputFolder folder(dir, rule);

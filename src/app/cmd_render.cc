@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "args.h"
 #include "commands.h"
@@ -15,7 +16,7 @@
 #include "lavender/config/search_path.h"
 #include "lavender/config/visit.h"
 #include "lavender/field/generator.h"
-#include "lavender/field/models.h"
+#include "lavender/field/catalogue.h"
 #include "lavender/io/files.h"
 #include "lavender/io/images.h"
 #include "lavender/perception/labels.h"
@@ -95,7 +96,8 @@ int cmd_render(const Argv& argv) {
       ArgParser("render",
                 "Renders one RGB-D frame with exact labels at a robot pose in a generated field:\n"
                 "rgb.png, depth.png (16-bit mm, 0 = no reading), label.png (0 sky, 1 soil,\n"
-                "2 lavender, 3 weed, 4 other), depth_vis.png, label_vis.png and render.json.")
+                "2 lavender (the crop), 3 weed, 4 other), depth_vis.png, label_vis.png, panel.png\n"
+                "(colour, labels and depth side by side) and render.json.")
           .positional("WORLD", "world spec, e.g. worlds/tuscania_a.yaml, or a shipped world by its name (tuscania_a)")
           .option("--pose", "X,Y,YAW", "robot base pose on the terrain: m, m, rad (required)")
           .option("--out", "DIR", "output folder (required)")
@@ -103,7 +105,7 @@ int cmd_render(const Argv& argv) {
           .option("--frame-seed", "N", "sensor-noise seed (default 0)")
           .option("--time", "S", "time for the lighting schedule, s (default 0)")
           .option("--config", "FILE", "YAML with camera:, lighting: and render: sections")
-          .option("--assets", "DIR", "assets folder (default: WORLD/../../assets, else ./assets)")
+          .option("--assets", "DIR", "assets folder with the shipped catalogue plants/models.yaml (default: beside WORLD or its folder, else on the search path)")
           .option("--repeat", "N",
                   "after the first frame, render it N more times and report their median time (default 0)")
           .repeated("--set", "KEY=VALUE",
@@ -144,7 +146,9 @@ int cmd_render(const Argv& argv) {
   // Everything is validated before the renderer starts.
   const auto t0 = std::chrono::steady_clock::now();
   const field::WorldSpec spec = field::load_world(world, world_spec_sets(world_sets, "render"));
-  const field::Field f = field::generate_field(spec, seed, assets);
+  const field::ModelCatalog catalogue = field::catalogue_for_world(spec, world, assets);
+  field::check_catalogue_meshes(catalogue);
+  const field::Field f = field::generate_field(spec, seed, catalogue);
   check_on_terrain(f.terrain, pose, *pose_text);
   const mesh::ModelMeshes meshes = render::load_model_meshes(f);
   const std::filesystem::path dir = *out;
@@ -174,8 +178,14 @@ int cmd_render(const Argv& argv) {
   io::write_rgb(dir / "rgb.png", frame.rgb);
   io::write_depth_mm_png(dir / "depth.png", frame.depth_m);
   io::write_gray(dir / "label.png", frame.label);
-  io::write_bgr(dir / "depth_vis.png", io::colourise_depth(frame.depth_m, cfg.camera.depth_max_m));
-  io::write_bgr(dir / "label_vis.png", colourise_labels(frame.label));
+  const cv::Mat depth_vis = io::colourise_depth(frame.depth_m, cfg.camera.depth_max_m);
+  const cv::Mat label_vis = colourise_labels(frame.label);
+  io::write_bgr(dir / "depth_vis.png", depth_vis);
+  io::write_bgr(dir / "label_vis.png", label_vis);
+  cv::Mat bgr, panel;
+  cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::hconcat(std::vector<cv::Mat>{bgr, label_vis, depth_vis}, panel);
+  io::write_bgr(dir / "panel.png", panel);
 
   nlohmann::json j;
   j["world"] = world.string();
@@ -209,7 +219,8 @@ int cmd_render(const Argv& argv) {
                 times.size(), times.size() == 1 ? "" : "s",
                 times[times.size() / 2], cpu_ms);
   }
-  std::printf("wrote rgb.png, depth.png, label.png, depth_vis.png, label_vis.png, render.json in %s\n", dir.c_str());
+  std::printf("wrote rgb.png, depth.png, label.png, depth_vis.png, label_vis.png, panel.png, render.json in %s\n",
+              dir.c_str());
   return kExitOk;
 }
 

@@ -12,7 +12,7 @@
 #include "lavender/field/generator.h"
 #include "lavender/field/spec.h"
 #include "lavender/mission/route.h"
-#include "lavender/field/models.h"
+#include "lavender/field/catalogue.h"
 #include "lavender/physics/urdf_model.h"
 #include "lavender/sim/provenance.h"
 #include "lavender/sim/world.h"
@@ -155,7 +155,7 @@ const std::vector<std::string> kRunSegmenters{"oracle", "colour", "nn", "torchsc
 struct FileChecks {
   std::map<std::string, std::vector<std::filesystem::path>> urdfs;  // loaded and found good: their mesh files
   std::map<std::string, field::Field> layouts; // by world file and overrides
-  std::map<std::string, std::vector<std::filesystem::path>> plant_files;  // by assets folder: catalogue, meshes
+  std::map<std::string, std::vector<field::ModelInput>> plant_files;  // by world spec: catalogues, then what their models read
   InputHasher hasher;
   std::shared_ptr<LoadedInputs> loaded = std::make_shared<LoadedInputs>();  // kept for the runs
 };
@@ -236,18 +236,16 @@ void check_robot(const ScenarioParams& p, const std::string& origin, FileChecks&
   checks.loaded->robots.emplace(p.robot.urdf, std::move(robot));
 }
 
-// The plant catalogue a world's fields are made from, and its mesh files.
-const std::vector<std::filesystem::path>& plant_files(const ScenarioParams& p, FileChecks& checks) {
-  const std::filesystem::path assets = field::assets_folder_for(p.world.file);
-  auto it = checks.plant_files.find(assets.string());
-  if (it == checks.plant_files.end()) {
-    std::set<std::filesystem::path> files;
-    for (const field::Model& m : field::load_models(assets).models) files.insert(m.lods.begin(), m.lods.end());
-    std::vector<std::filesystem::path> list{assets / "plants" / "models.yaml"};
-    list.insert(list.end(), files.begin(), files.end());
-    it = checks.plant_files.emplace(assets.string(), std::move(list)).first;
-  }
-  return it->second;
+// The catalogues a world's fields are made from, their models checked
+// (every mesh, material and image loads), and the files they read, once
+// for each world file and overrides.
+void check_plants(const ScenarioParams& p, const config::Document& doc, FileChecks& checks) {
+  const std::string key = world_spec_key(p.world);
+  if (checks.plant_files.count(key) != 0) return;
+  layout_of(p, doc, checks);  // the spec, read once
+  const field::ModelCatalog catalogue = field::catalogue_for_world(checks.loaded->world_specs.at(key), p.world.file);
+  field::check_catalogue_meshes(catalogue);
+  checks.plant_files.emplace(key, field::catalogue_inputs(catalogue));
 }
 
 // Every file the run reads, hashed (provenance.h).
@@ -258,9 +256,7 @@ nlohmann::json inputs_of(const ScenarioParams& p, const nlohmann::json& scenario
   list.push_back(h.entry("world", p.world.file));
   list.push_back(h.entry("urdf", p.robot.urdf));
   for (const auto& mesh : checks.urdfs.at(p.robot.urdf)) list.push_back(h.entry("robot mesh", mesh));
-  const auto& plants = plant_files(p, checks);
-  list.push_back(h.entry("plant catalogue", plants.front()));
-  for (std::size_t i = 1; i < plants.size(); ++i) list.push_back(h.entry("plant mesh", plants[i]));
+  for (const auto& [role, file] : checks.plant_files.at(world_spec_key(p.world))) list.push_back(h.entry(role, file));
   if (p.perception.segmenter == "nn") list.push_back(h.entry("model weights", p.perception.model));
   if (p.perception.segmenter == "torchscript") list.push_back(h.entry("torchscript model", p.perception.torchscript->model));
   return list;
@@ -278,6 +274,7 @@ void check_segmenter(const ScenarioParams& p, const std::string& origin) {
 void check_files(const config::Document& doc, const RunPlan& run, const std::string& file, FileChecks& checks) {
   check_segmenter(run.params, doc.origin_of("perception.segmenter"));
   check_world(run.params, doc, run, file, checks);
+  check_plants(run.params, doc, checks);
   check_robot(run.params, doc.origin_of("robot.urdf"), checks);
 }
 

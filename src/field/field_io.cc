@@ -44,6 +44,7 @@ nlohmann::json instance(const Instance& p, const Field& f) {
           {"height_m", p.height_m},
           {"canopy_radius_m", p.canopy_radius_m},
           {"core_radius_m", p.core_radius_m},
+          {"core_height_m", p.core_height_m},
           {"tint", {p.tint.x(), p.tint.y(), p.tint.z()}},
           {"row", p.row},
           {"blocking", p.blocking}};
@@ -68,6 +69,7 @@ Instance read_instance(const nlohmann::json& j, InstanceKind kind) {
   p.height_m = j.at("height_m").get<double>();
   p.canopy_radius_m = j.at("canopy_radius_m").get<double>();
   p.core_radius_m = j.at("core_radius_m").get<double>();
+  p.core_height_m = j.value("core_height_m", 0.0);
   const auto& t = j.at("tint");
   p.tint = {t.at(0).get<float>(), t.at(1).get<float>(), t.at(2).get<float>()};
   p.row = j.at("row").get<int>();
@@ -103,6 +105,59 @@ void read_heights(const nlohmann::json& rows, Terrain& t) {
   }
 }
 
+// A model's file as field.json names it: relative to the assets folder, so
+// that the shipped models' names are the same on every machine; absolute
+// where no relative path leads there; "" for a level made at load time.
+std::string path_name(const std::filesystem::path& file, const std::filesystem::path& assets_dir) {
+  if (file.empty()) return "";
+  const std::filesystem::path relative = file.lexically_relative(assets_dir);
+  if (!relative.empty() && file.is_absolute() == assets_dir.is_absolute()) return relative.generic_string();
+  return std::filesystem::absolute(file).lexically_normal().generic_string();
+}
+
+std::filesystem::path read_path(const nlohmann::json& name, const std::filesystem::path& assets_dir) {
+  const std::string text = name.get<std::string>();
+  return text.empty() ? std::filesystem::path() : assets_dir / text;
+}
+
+nlohmann::json model_json(const Model& m, const std::filesystem::path& assets_dir) {
+  nlohmann::json lods = nlohmann::json::array();
+  for (const auto& l : m.lods) lods.push_back(path_name(l, assets_dir));
+  const Eigen::Vector3f& o = m.load.offset;
+  return {{"name", m.name},
+          {"kind", kind_name(m.kind)},
+          {"group", m.group},
+          {"catalogue", path_name(m.catalogue, assets_dir)},
+          {"lods", lods},
+          {"scale", m.load.scale},
+          {"up", m.load.up == mesh::UpAxis::kY ? "y" : "z"},
+          {"offset", {o.x(), o.y(), o.z()}},
+          {"height_m", m.height_m},
+          {"canopy_radius_m", m.canopy_radius_m},
+          {"core_radius_m", m.core_radius_m},
+          {"core_height_m", m.core_height_m}};
+}
+
+Model read_model(const nlohmann::json& m, const std::filesystem::path& assets_dir) {
+  Model model;
+  model.name = m.at("name").get<std::string>();
+  model.kind = m.at("kind").get<std::string>() == "weed" ? InstanceKind::kWeed : InstanceKind::kLavender;
+  model.group = m.value("group", "");
+  if (m.contains("catalogue")) model.catalogue = read_path(m.at("catalogue"), assets_dir);
+  for (std::size_t l = 0; l < 3; ++l) model.lods[l] = read_path(m.at("lods").at(l), assets_dir);
+  model.load.scale = m.value("scale", 1.0f);
+  model.load.up = m.value("up", "z") == "y" ? mesh::UpAxis::kY : mesh::UpAxis::kZ;
+  if (m.contains("offset")) {
+    const auto& o = m.at("offset");
+    model.load.offset = {o.at(0).get<float>(), o.at(1).get<float>(), o.at(2).get<float>()};
+  }
+  model.height_m = m.at("height_m").get<double>();
+  model.canopy_radius_m = m.at("canopy_radius_m").get<double>();
+  model.core_radius_m = m.at("core_radius_m").get<double>();
+  model.core_height_m = m.value("core_height_m", 0.0);
+  return model;
+}
+
 }  // namespace
 
 nlohmann::json field_to_json(const Field& f, const std::filesystem::path& assets_dir, const nlohmann::json& world) {
@@ -122,16 +177,7 @@ nlohmann::json field_to_json(const Field& f, const std::filesystem::path& assets
                   {"min_height_m", f.terrain.height_m.empty() ? 0.0 : static_cast<double>(*lo)},
                   {"max_height_m", f.terrain.height_m.empty() ? 0.0 : static_cast<double>(*hi)},
                   {"heights_m", heights_json(f.terrain)}};
-  for (const auto& m : f.models) {
-    nlohmann::json lods = nlohmann::json::array();
-    for (const auto& l : m.lods) lods.push_back(l.lexically_relative(assets_dir).generic_string());
-    j["models"].push_back({{"name", m.name},
-                           {"kind", kind_name(m.kind)},
-                           {"lods", lods},
-                           {"height_m", m.height_m},
-                           {"canopy_radius_m", m.canopy_radius_m},
-                           {"core_radius_m", m.core_radius_m}});
-  }
+  for (const auto& m : f.models) j["models"].push_back(model_json(m, assets_dir));
   for (const auto& r : f.rows) {
     j["rows"].push_back({{"index", r.index},
                          {"start", xy(r.line.points().front())},
@@ -190,16 +236,7 @@ Field read_field_json(const std::filesystem::path& file, const std::filesystem::
     f.terrain.nx = t.at("nx").get<int>();
     f.terrain.ny = t.at("ny").get<int>();
     read_heights(t.at("heights_m"), f.terrain);
-    for (const auto& m : j.at("models")) {
-      Model model;
-      model.name = m.at("name").get<std::string>();
-      model.kind = m.at("kind").get<std::string>() == "weed" ? InstanceKind::kWeed : InstanceKind::kLavender;
-      for (std::size_t l = 0; l < 3; ++l) model.lods[l] = assets_dir / m.at("lods").at(l).get<std::string>();
-      model.height_m = m.at("height_m").get<double>();
-      model.canopy_radius_m = m.at("canopy_radius_m").get<double>();
-      model.core_radius_m = m.at("core_radius_m").get<double>();
-      f.models.push_back(std::move(model));
-    }
+    for (const auto& m : j.at("models")) f.models.push_back(read_model(m, assets_dir));
     for (const auto& r : j.at("rows")) f.rows.push_back({r.at("index").get<int>(), read_polyline(r.at("line"))});
     for (const auto& c : j.at("corridors")) {
       Corridor corridor;

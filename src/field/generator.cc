@@ -1,6 +1,7 @@
 #include "lavender/field/generator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -21,12 +22,49 @@ struct Placed {
   double canopy;  // radius
 };
 
-std::vector<int> models_of(const ModelCatalog& catalog, const std::string& group, const std::string& why) {
-  std::vector<int> ids = catalog.in_group(group);
-  if (ids.empty()) {
-    throw InputError((catalog.assets_dir / kManifestPath).string() + ": has no model of group " + group + ", needed by " + why);
+std::string catalogue_names(const ModelCatalog& catalog) {
+  std::string out;
+  for (const auto& f : catalog.files) out += (out.empty() ? "" : ", ") + f;
+  return out.empty() ? "the model catalogue" : out;
+}
+
+// The models of `kind` a world names by `key` (plants.models, weeds.models).
+std::vector<int> named_models(const ModelCatalog& catalog, const std::vector<std::string>& names, InstanceKind kind,
+                              const char* key) {
+  std::vector<int> ids;
+  for (const auto& name : names) {
+    const int i = catalog.index_of(name);
+    if (i < 0 || catalog.models[std::size_t(i)].kind != kind) {
+      throw InputError(catalogue_names(catalog) + ": has no " + (kind == InstanceKind::kWeed ? "weed" : "crop") +
+                       " model " + name + ", needed by " + key);
+    }
+    ids.push_back(i);
   }
   return ids;
+}
+
+// The models a world plants: those it names, else those of its group.
+std::vector<int> crop_models(const ModelCatalog& catalog, const PlantsSpec& plants) {
+  std::vector<int> ids = named_models(catalog, plants.models, InstanceKind::kLavender, "plants.models");
+  if (plants.models.empty()) ids = catalog.find(InstanceKind::kLavender, plants.growth_stage);
+  if (ids.empty()) {
+    throw InputError(catalogue_names(catalog) + ": has no crop model of group " + plants.growth_stage +
+                     ", needed by plants.growth_stage");
+  }
+  return ids;
+}
+
+// The weeds a world draws from, in two pools: the `grass` group's share
+// (weeds.grass_share), the rest's; one pool of every weed model when a
+// catalogue has no grass, or only grass, or the world names its weeds.
+std::array<std::vector<int>, 2> weed_pools(const ModelCatalog& catalog, const WeedsSpec& weeds) {
+  std::vector<int> all = named_models(catalog, weeds.models, InstanceKind::kWeed, "weeds.models");
+  if (weeds.models.empty()) all = catalog.find(InstanceKind::kWeed);
+  if (all.empty()) throw InputError(catalogue_names(catalog) + ": has no weed model, needed by weeds.density_per_m2");
+  std::array<std::vector<int>, 2> pools;
+  for (int i : all) pools[catalog.models[std::size_t(i)].group == "grass" ? 0 : 1].push_back(i);
+  if (!weeds.models.empty() || pools[0].empty() || pools[1].empty()) pools = {all, all};
+  return pools;
 }
 
 Eigen::Vector2d left_normal(const Eigen::Vector2d& t) { return {-t.y(), t.x()}; }
@@ -123,7 +161,7 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
   Field f = field_header(spec, seed);
   f.models = catalog.models;
 
-  const std::vector<int> lavender = models_of(catalog, spec.plants.growth_stage, "plants.growth_stage");
+  const std::vector<int> lavender = crop_models(catalog, spec.plants);
   // The spec was checked against the nominal stage sizes; this checks the real models.
   double widest = 0;
   for (int m : lavender) widest = std::max(widest, 2 * f.models[m].canopy_radius_m);
@@ -179,6 +217,7 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
       p.height_m = model.height_m * scale;
       p.canopy_radius_m = model.canopy_radius_m * scale;
       p.core_radius_m = model.core_radius_m * scale;
+      p.core_height_m = model.core_height_m > 0 ? model.core_height_m * scale : p.height_m;
       // Flower colour varies in brightness and between blue and red violet.
       const auto channel = [](double x) { return static_cast<float>(std::clamp(1 + x, 0.6, 1.4)); };
       p.tint = {channel(brightness + hue), channel(brightness), channel(brightness - hue)};
@@ -204,8 +243,7 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
     reach = std::min(reach / static_cast<double>(lavender.size()) * spec.plants.size_scale, rs.pitch_m / 2);
     const double band = ws.where == "rows" ? 2 * reach : ws.where == "corridor" ? rs.pitch_m - 2 * reach : rs.pitch_m;
     const auto count = static_cast<long>(std::llround(ws.density_per_m2 * rs.length_m * rs.count * band));
-    const std::vector<int> grass = models_of(catalog, "grass", "weeds.grass_share");
-    const std::vector<int> broadleaf = models_of(catalog, "broadleaf", "weeds.grass_share");
+    const auto [grass, others] = weed_pools(catalog, ws);
     Rng rng = root.stream("weeds");
     for (long w = 0; w < count; ++w) {
       double u = 0, v = 0, across = 0;
@@ -218,7 +256,7 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
         if (ws.where == "both" || (ws.where == "rows") == (across <= reach)) break;
       }
       const bool is_grass = rng.bernoulli(ws.grass_share);
-      const std::vector<int>& group = is_grass ? grass : broadleaf;
+      const std::vector<int>& group = is_grass ? grass : others;
       const int id = group[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(group.size()) - 1))];
       const Model& model = f.models[id];
       const double height = rng.uniform(ws.min_height_m, ws.max_height_m);
@@ -232,6 +270,7 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
       p.height_m = height;
       p.canopy_radius_m = model.canopy_radius_m * p.scale;
       p.core_radius_m = model.core_radius_m * p.scale;
+      p.core_height_m = model.core_height_m > 0 ? model.core_height_m * p.scale : p.height_m;
       const float tone = static_cast<float>(std::clamp(rng.normal(1, 0.08), 0.7, 1.3));
       p.tint = {tone, tone, tone};
       p.row = across <= reach ? nearest : -1;
@@ -242,8 +281,8 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
   return f;
 }
 
-Field generate_field(const WorldSpec& spec, std::uint64_t seed, const std::filesystem::path& assets_dir) {
-  return generate_field(spec, seed, load_models(assets_dir));
+Field generate_field(const WorldSpec& spec, std::uint64_t seed, const std::filesystem::path& world_file) {
+  return generate_field(spec, seed, catalogue_for_world(spec, world_file));
 }
 
 }  // namespace lavender::field

@@ -47,6 +47,14 @@ void RowsSpec::validate(const config::Checker& c) const {
   }
 }
 
+void PlantsSpec::validate(const config::Checker& c) const {
+  if (catalogue.empty() && models.empty() && growth_stage != "young" && growth_stage != "mature" &&
+      growth_stage != "blooming") {
+    c.fail("growth_stage", "must be one of young, mature, blooming (the shipped catalogue's groups)", growth_stage);
+  }
+  if (growth_stage.empty()) c.fail("growth_stage", "must not be empty", growth_stage);
+}
+
 void WeedsSpec::validate(const config::Checker& c) const {
   if (min_height_m > max_height_m) c.fail("min_height_m", "must be <= " + c.other("max_height_m", metres(max_height_m)), min_height_m);
 }
@@ -61,6 +69,7 @@ void TerrainSpec::validate(const config::Checker& c) const {
 }
 
 double max_canopy_diameter_m(const PlantsSpec& plants) {
+  if (!plants.catalogue.empty() || !plants.models.empty()) return 0;
   return stage_shape(parse_stage(plants.growth_stage)).canopy_diameter_m * plants.size_scale * (1 + 3 * plants.size_sd);
 }
 

@@ -63,12 +63,13 @@ void build_cores(const field::Field& field, StaticScene::Shapes& shapes) {
     StaticScene::Shapes::CoreTile& tile = shapes.core_tiles.emplace_back();
     tile.compound = std::make_unique<btCompoundShape>(true, int(members.size()));
     for (const auto& [in, contact] : members) {
+      const double height = in->core_height_m > 0 ? in->core_height_m : in->height_m;  // 0: the plant's (field.h)
       btCylinderShapeZ& core = shapes.cores.emplace_back(
-          btVector3(btScalar(in->core_radius_m), btScalar(in->core_radius_m), btScalar(0.5 * in->height_m)));
+          btVector3(btScalar(in->core_radius_m), btScalar(in->core_radius_m), btScalar(0.5 * height)));
       core.setMargin(btScalar(std::min(0.01, 0.5 * in->core_radius_m)));
       btTransform at;
       at.setIdentity();
-      at.setOrigin(bt(Eigen::Vector3d(in->position + Eigen::Vector3d(0, 0, 0.5 * in->height_m))));
+      at.setOrigin(bt(Eigen::Vector3d(in->position + Eigen::Vector3d(0, 0, 0.5 * height))));
       tile.compound->addChildShape(at, &core);
       tile.core_of_child.push_back(contact);
     }

@@ -73,17 +73,21 @@ DrawList collect(const SceneTables& scene, const Frustum& planes, const Eigen::V
       buckets[std::size_t(mesh)].emplace_back(d, static_cast<int>(i));
       continue;
     }
-    // A baked range: joined to the previous one of its batch where they touch.
-    const BakedRange& r = scene.baked.ranges[i][std::size_t(level - kFirstBakedLevel)];
-    BatchDraw& b = list.baked[std::size_t(r.batch)];
-    const auto end = [](const BatchDraw& bd) {
-      return reinterpret_cast<std::size_t>(bd.offsets.back()) + std::size_t(bd.counts.back()) * sizeof(std::uint32_t);
-    };
-    if (!b.counts.empty() && end(b) == r.offset) {
-      b.counts.back() += r.count;
-    } else {
-      b.counts.push_back(r.count);
-      b.offsets.push_back(reinterpret_cast<const void*>(r.offset));
+    // Baked ranges, one per part: each joined to the previous one of its
+    // batch where they touch.
+    const RangeSpan span = scene.baked.spans[i][std::size_t(level - kFirstBakedLevel)];
+    for (std::uint32_t k = span.first; k < span.first + span.count; ++k) {
+      const BakedRange& r = scene.baked.ranges[k];
+      BatchDraw& b = list.baked[std::size_t(r.batch)];
+      const auto end = [](const BatchDraw& bd) {
+        return reinterpret_cast<std::size_t>(bd.offsets.back()) + std::size_t(bd.counts.back()) * sizeof(std::uint32_t);
+      };
+      if (!b.counts.empty() && end(b) == r.offset) {
+        b.counts.back() += r.count;
+      } else {
+        b.counts.push_back(r.count);
+        b.offsets.push_back(reinterpret_cast<const void*>(r.offset));
+      }
     }
   }
   // Front to back, within a draw and across draws: nearer surfaces fill the

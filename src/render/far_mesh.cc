@@ -11,6 +11,8 @@
 #include <cmath>
 #include <string>
 
+#include "vertex.h"
+
 namespace lavender::render {
 
 mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach, int segments) {
@@ -76,6 +78,41 @@ mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach, int segments) {
     m.indices.insert(m.indices.end(), {top + k, top + (k + 1) % kSegments, apex});
   }
   return m;
+}
+
+Eigen::Vector3f mean_texture_colour(const mesh::Texture& texture, float cutoff) {
+  std::array<double, 256> linear{};
+  for (std::size_t i = 0; i < linear.size(); ++i) linear[i] = decode_srgb(float(i) / 255.0f);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < texture.rgba.size(); i += 4) {
+    if (float(texture.rgba[i + 3]) < cutoff * 255.0f) continue;
+    sum += Eigen::Vector3d(linear[texture.rgba[i]], linear[texture.rgba[i + 1]], linear[texture.rgba[i + 2]]);
+    ++n;
+  }
+  return n > 0 ? Eigen::Vector3f((sum / double(n)).cast<float>()) : Eigen::Vector3f::Ones();
+}
+
+mesh::Mesh texture_colours(const mesh::Mesh& m) {
+  mesh::Mesh out = m;
+  if (out.colours.size() != out.positions.size()) out.colours.resize(out.positions.size(), {0.6f, 0.6f, 0.6f});
+  for (const mesh::Part& part : m.parts) {
+    if (part.material < 0) continue;
+    const mesh::Material& material = m.materials[std::size_t(part.material)];
+    if (!material.base_colour) continue;
+    const Eigen::Vector3f mean =
+        mean_texture_colour(*material.base_colour, material.alpha_test ? material.alpha_cutoff : 0.0f);
+    // A vertex shared by two parts takes the last one's.
+    for (std::uint32_t k = part.first_index; k < part.first_index + part.index_count; ++k) {
+      const std::uint32_t v = m.indices[k];
+      const Eigen::Vector3f own = v < m.colours.size() ? m.colours[v] : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
+      for (int c = 0; c < 3; ++c) out.colours[v][c] = encode_srgb(decode_srgb(own[c]) * mean[c]);
+    }
+  }
+  out.uvs.clear();
+  out.materials.clear();
+  out.parts.clear();
+  return out;
 }
 
 bool outward_oriented(const mesh::Mesh& m) {

@@ -1,5 +1,6 @@
 // The renderer's own far and distant levels of detail (lathes around a
-// model's coarse mesh), and the test that lets a mesh skip its back faces.
+// model's coarse mesh, coloured by its vertex colours and textures), and the
+// test that lets a mesh skip its back faces.
 // Private to src/render/; CPU only, no GL.
 // Threading: pure functions.
 #pragma once
@@ -20,6 +21,17 @@ enum class Reach { kFarthest, kMean };
 // pi / (n sin(pi / n)): on average the silhouette is the round bush's.
 // Outward-wound, so back faces can be culled.
 mesh::Mesh far_mesh(const mesh::Mesh& coarse, Reach reach, int segments);
+
+// The mean linear colour of the texels a part draws: those with alpha at
+// least `cutoff` (all of them at 0), averaged in linear light; white when
+// none is drawn.
+Eigen::Vector3f mean_texture_colour(const mesh::Texture& texture, float cutoff);
+
+// `m` with the vertex colours of each textured part multiplied by its
+// texture's mean colour (sRGB-encoded, as Mesh::colours), for the lathe of
+// a textured mesh: a far plant keeps its hue. `m`'s parts must be valid
+// (scene_tables.cc checks them); a mesh without textures comes back as it is.
+mesh::Mesh texture_colours(const mesh::Mesh& m);
 
 // Whether back faces can be skipped without changing the picture: every
 // triangle wound the same way round its neighbours (no directed edge used

@@ -7,7 +7,7 @@ namespace lavender::render {
 mesh::ModelMeshes load_model_meshes(const field::Field& field) {
   mesh::ModelMeshes meshes;
   meshes.reserve(field.models.size());
-  for (const field::Model& model : field.models) meshes.push_back(mesh::load_model_levels(model.lods));
+  for (const field::Model& model : field.models) meshes.push_back(mesh::load_model_levels(model.lods, model.load));
   return meshes;
 }
 

@@ -21,11 +21,9 @@ void check_status(GLuint object, GLenum status, void (*get_iv)(GLuint, GLenum, G
   throw std::runtime_error("renderer: " + what + ": " + log);
 }
 
-// `source` and `more` (when given) are compiled as one text.
-GLuint compile(GLenum type, const char* source, const char* more, const char* name) {
+GLuint compile(GLenum type, ShaderPieces pieces, const char* name) {
   const GLuint shader = glCreateShader(type);
-  const char* sources[] = {source, more};
-  glShaderSource(shader, more != nullptr ? 2 : 1, sources, nullptr);
+  glShaderSource(shader, static_cast<GLsizei>(pieces.size()), pieces.begin(), nullptr);
   glCompileShader(shader);
   check_status(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
                std::string("shader ") + name + " does not compile");
@@ -39,10 +37,9 @@ void check_gl(const char* where) {
   if (e != GL_NO_ERROR) throw std::runtime_error(std::string("OpenGL error ") + std::to_string(e) + " in " + where);
 }
 
-GLuint link_program(const char* vertex_place, const char* vertex_main, const char* fragment, const char* name) {
-  const GLuint vs = vertex_place != nullptr ? compile(GL_VERTEX_SHADER, vertex_place, vertex_main, name)
-                                            : compile(GL_VERTEX_SHADER, vertex_main, nullptr, name);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, nullptr, name);
+GLuint link_program(ShaderPieces vertex, ShaderPieces fragment, const char* name) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, name);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -73,9 +70,11 @@ IndexedBuffers upload_indexed(const Geometry& geometry, bool instanced) {
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
   glEnableVertexAttribArray(2);
+  glEnableVertexAttribArray(6);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, colour)));
+  glVertexAttribPointer(6, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(geometry.indices.size() * sizeof(std::uint32_t)),
                geometry.indices.data(), GL_STATIC_DRAW);

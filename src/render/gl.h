@@ -8,6 +8,7 @@
 #include <epoxy/gl.h>
 
 #include <cstddef>
+#include <initializer_list>
 
 #include "vertex.h"
 
@@ -16,10 +17,10 @@ namespace lavender::render {
 // Throws std::runtime_error naming `where` when GL has recorded an error.
 void check_gl(const char* where);
 
-// A program from a vertex and a fragment shader; the vertex shader is
-// `vertex_place` (shaders::kScenePlace) followed by `vertex_main`, or
-// `vertex_main` alone. Throws std::runtime_error with the info log.
-GLuint link_program(const char* vertex_place, const char* vertex_main, const char* fragment, const char* name);
+// A program from a vertex and a fragment shader, each compiled from its
+// pieces as one text (shaders.h). Throws std::runtime_error with the info log.
+using ShaderPieces = std::initializer_list<const char*>;
+GLuint link_program(ShaderPieces vertex, ShaderPieces fragment, const char* name);
 
 // A vertex array with its vertex and index buffers, filled once.
 struct IndexedBuffers {
@@ -27,7 +28,7 @@ struct IndexedBuffers {
   GLsizei indices = 0;
   void release();  // deletes what was made (0 names are ignored)
 };
-// Uploads `geometry` with the Vertex layout in attributes 0..2. With
+// Uploads `geometry` with the Vertex layout in attributes 0..2 and 6. With
 // `instanced`, attributes 3..5 are enabled as per-instance arrays (pointed
 // at the frame's instances by point_instances()); without, they stay off
 // and read identity_placement()'s constants.

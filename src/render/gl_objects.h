@@ -19,18 +19,28 @@
 
 namespace lavender::render {
 
-// The three scene programs place vertices alike (shaders::kScenePlace); sky
-// draws the background. Made and deleted by Context (context.cc).
+// A program that draws the scene, and its uniforms' locations (-1: it has
+// no such uniform).
+struct SceneProgram {
+  GLuint id = 0;
+  GLint view_proj = -1, label = -1, base = -1, cutoff = -1;  // base: the texture's sampler
+  // the lit programs'
+  GLint light_view_proj = -1, sun_dir = -1, sun_colour = -1, fill_colour = -1, bounce_colour = -1,
+        haze_colour = -1, camera = -1, exposure = -1, use_shadow = -1, shadow_bias = -1, shadow = -1;
+};
+// A pass's programs, one per PartStyle. They place vertices alike
+// (shaders::kScenePlace, invariant), so every style of every pass gives the
+// same depth. Passes that do not look at a texture draw kTextured parts
+// with their kColours program.
+using PassPrograms = std::array<SceneProgram, kPartStyles>;
+
+// The lit frame's, the depth-and-labels pass's and the shadow map's
+// programs; sky draws the background. Made and deleted by Context
+// (context.cc). Base-colour textures go on unit 1, the shadow map on 0.
 struct Programs {
-  GLuint scene = 0, labels_only = 0, shadow = 0, sky = 0;
+  PassPrograms lit, labels, shadow;
+  GLuint sky = 0;
   GLuint empty_vao = 0;  // the sky's full-screen triangle needs no vertices
-  // scene
-  GLint u_view_proj = -1, u_light_view_proj = -1, u_label = -1, u_sun_dir = -1, u_sun_colour = -1,
-        u_fill_colour = -1, u_bounce_colour = -1, u_haze_colour = -1, u_camera = -1, u_exposure = -1,
-        u_use_shadow = -1, u_shadow_bias = -1, u_shadow = -1;
-  // shadow, labels_only
-  GLint s_view_proj = -1, l_view_proj = -1, l_label = -1;
-  // sky
   GLint k_forward = -1, k_right = -1, k_up = -1, k_zenith = -1, k_horizon = -1, k_sun_dir = -1, k_sun_glow = -1,
         k_exposure = -1;
 
@@ -42,7 +52,8 @@ struct Programs {
 
 // A Scene's tables (geometry emptied once uploaded) and buffers (scene.cc).
 struct SceneGpu {
-  SceneTables tables;
+  SceneTables tables;                  // textures released once uploaded
+  std::vector<GLuint> textures;        // like tables.textures: sRGB, mipmapped
   std::vector<IndexedBuffers> meshes;  // like tables.meshes, instanced
   IndexedBuffers baked;                // tables.baked; none without instances
   IndexedBuffers terrain;

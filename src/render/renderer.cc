@@ -29,13 +29,32 @@ static_assert(std::is_same_v<GLsizei, int>);
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-// Each draw function draws with the bound program and returns the triangles drawn.
-std::int64_t draw_instanced(const SceneGpu& s, GLuint instance_vbo, const InstancedDraw& d) {
-  glBindVertexArray(s.meshes[std::size_t(d.mesh)].vao);
-  point_instances(instance_vbo, d.first);
-  glDrawElementsInstanced(GL_TRIANGLES, s.meshes[std::size_t(d.mesh)].indices, GL_UNSIGNED_INT, nullptr, d.count);
-  return s.tables.meshes[std::size_t(d.mesh)].triangles * d.count;
-}
+// Binds the pass's program, label, texture (where the program samples it)
+// and cutoff for each part as it comes, changing only what changed.
+class PartBinder {
+ public:
+  PartBinder(const SceneGpu& s, const PassPrograms& programs) : s_(s), programs_(programs) {}
+  void bind(const Look& look, std::uint32_t label) {
+    const SceneProgram& p = programs_[std::size_t(look.style)];
+    if (&p != bound_) {
+      glUseProgram(p.id);
+      bound_ = &p;
+    }
+    if (p.label >= 0) glUniform1ui(p.label, label);
+    if (p.base >= 0 && look.texture != texture_) {
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_2D, s_.textures[std::size_t(look.texture)]);
+      texture_ = look.texture;
+    }
+    if (p.cutoff >= 0) glUniform1f(p.cutoff, look.cutoff);
+  }
+
+ private:
+  const SceneGpu& s_;
+  const PassPrograms& programs_;
+  const SceneProgram* bound_ = nullptr;
+  int texture_ = -1;  // on unit 1; none bound yet by this pass
+};
 
 std::int64_t draw_ranges(GLuint vao, const std::vector<int>& counts, const std::vector<const void*>& offsets) {
   glBindVertexArray(vao);
@@ -46,31 +65,49 @@ std::int64_t draw_ranges(GLuint vao, const std::vector<int>& counts, const std::
   return indices / 3;
 }
 
-// Sets `label_uniform` per draw (-1: none); with `cull` it culls the back
-// faces of the meshes that allow it, and with `pipelined` it flushes between
-// the instances and the batches (see View::render).
-std::int64_t draw_list(const SceneGpu& s, GLuint instance_vbo, const DrawList& list, GLint label_uniform, bool cull,
-                       bool pipelined, int& draw_calls) {
+// Draws each part with the pass's program for its style; with `cull` it
+// culls the back faces of the meshes that allow it, and with `pipelined` it
+// flushes between the instances and the batches (see View::render). Returns
+// the triangles drawn.
+std::int64_t draw_list(const SceneGpu& s, GLuint instance_vbo, const DrawList& list, const PassPrograms& programs,
+                       bool cull, bool pipelined, int& draw_calls) {
   std::int64_t triangles = 0;
-  auto set = [&](std::uint32_t label, bool closed) {
+  PartBinder binder(s, programs);
+  auto set_cull = [&](bool closed) {
     if (cull && closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
-    if (label_uniform >= 0) glUniform1ui(label_uniform, label);
   };
   for (const InstancedDraw& d : list.instanced) {
-    set(d.label, d.cull);
-    triangles += draw_instanced(s, instance_vbo, d);
-    ++draw_calls;
+    set_cull(d.cull);
+    const MeshTable& mesh = s.tables.meshes[std::size_t(d.mesh)];
+    glBindVertexArray(s.meshes[std::size_t(d.mesh)].vao);
+    point_instances(instance_vbo, d.first);
+    for (const PartTable& part : mesh.parts) {
+      binder.bind(part.look, d.label);
+      glDrawElementsInstanced(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(part.offset),
+                              d.count);
+      ++draw_calls;
+    }
+    triangles += mesh.triangles * d.count;
   }
   if (pipelined) glFlush();
   identity_placement();
   for (const BatchDraw& d : list.baked) {
     if (d.counts.empty()) continue;
     const Batch& b = s.tables.baked.batches[std::size_t(d.batch)];
-    set(b.label, b.cull);
+    set_cull(b.cull);
+    binder.bind(b.look, b.label);
     triangles += draw_ranges(s.baked.vao, d.counts, d.offsets);
     ++draw_calls;
   }
   return triangles;
+}
+
+// Every program of a pass takes the view-projection matrix.
+void set_view_proj(const PassPrograms& programs, const Eigen::Matrix4f& view_proj) {
+  for (const SceneProgram& p : programs) {
+    glUseProgram(p.id);
+    glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, view_proj.data());
+  }
 }
 
 // The sun's depth into the shadow map, every caster at the coarse level.
@@ -82,38 +119,41 @@ std::int64_t draw_shadow_pass(const Programs& p, const SceneGpu& s, const ViewGp
   glDepthFunc(GL_LESS);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.5f, 2.0f);
-  glUseProgram(p.shadow);
-  glUniformMatrix4fv(p.s_view_proj, 1, GL_FALSE, light_view_proj.data());
+  set_view_proj(p.shadow, light_view_proj);
   const std::int64_t triangles =
-      draw_list(s, g.instance_vbo, casters, -1, /*cull=*/false, /*pipelined=*/false, draw_calls);
+      draw_list(s, g.instance_vbo, casters, p.shadow, /*cull=*/false, /*pipelined=*/false, draw_calls);
   glDisable(GL_POLYGON_OFFSET_FILL);
   return triangles;
 }
 
-// The terrain's visible ranges, labelled soil, with the bound program.
-void draw_terrain(const SceneGpu& s, const TerrainDraw& terrain, GLint label_uniform) {
-  glUniform1ui(label_uniform, static_cast<GLuint>(Label::kSoil));
+// The terrain's visible ranges, labelled soil, in vertex colours.
+void draw_terrain(const SceneGpu& s, const TerrainDraw& terrain, const PassPrograms& programs) {
+  const SceneProgram& p = programs[std::size_t(PartStyle::kColours)];
+  glUseProgram(p.id);
+  glUniform1ui(p.label, static_cast<GLuint>(Label::kSoil));
   identity_placement();
   draw_ranges(s.terrain.vao, terrain.counts, terrain.offsets);
 }
 
-// The scene program's uniforms for a lit frame.
-void use_lit_program(const Programs& p, const Eigen::Matrix4f& view_proj, const Eigen::Matrix4f& light_view_proj,
-                     const LightTerms& light, const Eigen::Vector3d& eye, const CameraParams& camera, bool shadows,
-                     double shadow_bias, GLuint shadow_tex) {
-  glUseProgram(p.scene);
-  glUniformMatrix4fv(p.u_view_proj, 1, GL_FALSE, view_proj.data());
-  glUniformMatrix4fv(p.u_light_view_proj, 1, GL_FALSE, light_view_proj.data());
-  glUniform3f(p.u_sun_dir, float(light.sun.x()), float(light.sun.y()), float(light.sun.z()));
-  glUniform3fv(p.u_sun_colour, 1, light.sun_colour.data());
-  glUniform3fv(p.u_fill_colour, 1, light.fill.data());
-  glUniform3fv(p.u_bounce_colour, 1, light.bounce.data());
-  glUniform3fv(p.u_haze_colour, 1, light.horizon.data());
-  glUniform3f(p.u_camera, float(eye.x()), float(eye.y()), float(eye.z()));
-  glUniform1f(p.u_exposure, float(camera.exposure));
-  glUniform1i(p.u_use_shadow, shadows ? 1 : 0);
-  glUniform1f(p.u_shadow_bias, float(shadow_bias));
-  glUniform1i(p.u_shadow, 0);
+// The lit programs' uniforms for a frame, and the shadow map on unit 0.
+void set_lit_uniforms(const PassPrograms& programs, const Eigen::Matrix4f& view_proj,
+                      const Eigen::Matrix4f& light_view_proj, const LightTerms& light, const Eigen::Vector3d& eye,
+                      const CameraParams& camera, bool shadows, double shadow_bias, GLuint shadow_tex) {
+  for (const SceneProgram& p : programs) {
+    glUseProgram(p.id);
+    glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, view_proj.data());
+    glUniformMatrix4fv(p.light_view_proj, 1, GL_FALSE, light_view_proj.data());
+    glUniform3f(p.sun_dir, float(light.sun.x()), float(light.sun.y()), float(light.sun.z()));
+    glUniform3fv(p.sun_colour, 1, light.sun_colour.data());
+    glUniform3fv(p.fill_colour, 1, light.fill.data());
+    glUniform3fv(p.bounce_colour, 1, light.bounce.data());
+    glUniform3fv(p.haze_colour, 1, light.horizon.data());
+    glUniform3f(p.camera, float(eye.x()), float(eye.y()), float(eye.z()));
+    glUniform1f(p.exposure, float(camera.exposure));
+    glUniform1i(p.use_shadow, shadows ? 1 : 0);
+    glUniform1f(p.shadow_bias, float(shadow_bias));
+    glUniform1i(p.shadow, 0);
+  }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex);
 }
@@ -255,13 +295,11 @@ RgbdFrame View::render(const Eigen::Isometry3d& world_from_camera, const CameraP
   if (!colour) glClearBufferuiv(GL_COLOR, 1, sky_label);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
   glDepthFunc(GL_LESS);
-  GLint label_uniform = p.l_label;
+  const PassPrograms& programs = colour ? p.lit : p.labels;
   if (colour) {
-    label_uniform = p.u_label;
-    use_lit_program(p, vp, lvp, light, eye, camera, shadows, shadow.bias, g.shadow_tex);
+    set_lit_uniforms(programs, vp, lvp, light, eye, camera, shadows, shadow.bias, g.shadow_tex);
   } else {
-    glUseProgram(p.labels_only);
-    glUniformMatrix4fv(p.l_view_proj, 1, GL_FALSE, vp.data());
+    set_view_proj(programs, vp);
   }
 
   // Plants first: they hide much of the ground behind them. Solid ones
@@ -275,7 +313,7 @@ RgbdFrame View::render(const Eigen::Isometry3d& world_from_camera, const CameraP
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   stats_.triangles +=
-      draw_list(s, g.instance_vbo, camera_draws, label_uniform, /*cull=*/true, /*pipelined=*/true, stats_.draw_calls);
+      draw_list(s, g.instance_vbo, camera_draws, programs, /*cull=*/true, /*pipelined=*/true, stats_.draw_calls);
   glFlush();
   // The terrain's skirts face one way only: no culling for it.
   glDisable(GL_CULL_FACE);
@@ -286,7 +324,7 @@ RgbdFrame View::render(const Eigen::Isometry3d& world_from_camera, const CameraP
   stats_.terrain_triangles = g.terrain.triangles;
   stats_.triangles += stats_.terrain_triangles;
   if (!g.terrain.counts.empty()) {
-    draw_terrain(s, g.terrain, label_uniform);
+    draw_terrain(s, g.terrain, programs);
     ++stats_.draw_calls;
   }
 

@@ -15,9 +15,54 @@ namespace lavender::render {
 
 namespace {
 
+// How a material draws, its texture found in (or added to) `textures`.
+Look look_of(const mesh::Mesh& m, int material, std::vector<std::shared_ptr<const mesh::Texture>>& textures) {
+  if (material < -1 || material >= static_cast<int>(m.materials.size())) {
+    throw InputError(m.source + ": a part names material " + std::to_string(material) + " of " +
+                     std::to_string(m.materials.size()));
+  }
+  const mesh::Material* mat = material >= 0 ? &m.materials[std::size_t(material)] : nullptr;
+  if (mat == nullptr || !mat->base_colour) return {};
+  const mesh::Texture& t = *mat->base_colour;
+  if (t.width <= 0 || t.height <= 0 || t.rgba.size() != std::size_t(t.width) * std::size_t(t.height) * 4) {
+    throw InputError(m.source + ": texture " + t.source + " has no texels or not width x height of them");
+  }
+  if (m.uvs.size() != m.positions.size()) {
+    throw InputError(m.source + ": textured mesh has " + std::to_string(m.uvs.size()) + " uvs for " +
+                     std::to_string(m.positions.size()) + " vertices");
+  }
+  const auto found = std::find(textures.begin(), textures.end(), mat->base_colour);
+  Look look;
+  look.texture = static_cast<int>(found - textures.begin());
+  if (found == textures.end()) textures.push_back(mat->base_colour);
+  look.style = mat->alpha_test ? PartStyle::kCutout : PartStyle::kTextured;
+  look.cutoff = mat->alpha_test ? mat->alpha_cutoff : 0.0f;
+  return look;
+}
+
+// The mesh's parts, which must cover its indices in order; a mesh without
+// parts is one of vertex colours.
+std::vector<PartTable> part_tables(const mesh::Mesh& m, std::vector<std::shared_ptr<const mesh::Texture>>& textures) {
+  if (m.parts.empty()) return {{Look{}, 0, static_cast<int>(m.indices.size())}};
+  const InputError uncovered(m.source + ": parts do not cover the indices in order, three per triangle");
+  std::vector<PartTable> parts;
+  std::size_t end = 0;
+  for (const mesh::Part& part : m.parts) {
+    if (part.first_index != end || part.index_count % 3 != 0 || end + part.index_count > m.indices.size()) {
+      throw uncovered;
+    }
+    parts.push_back({look_of(m, part.material, textures), end * sizeof(std::uint32_t),
+                     static_cast<int>(part.index_count)});
+    end += part.index_count;
+  }
+  if (end != m.indices.size()) throw uncovered;
+  return parts;
+}
+
 // The mesh as the GPU takes it. Normals and colours are optional in the
 // files; what is missing is filled in.
-MeshTable mesh_table(const mesh::Mesh& m, std::uint32_t label, bool may_cull) {
+MeshTable mesh_table(const mesh::Mesh& m, std::uint32_t label, bool may_cull,
+                     std::vector<std::shared_ptr<const mesh::Texture>>& textures) {
   if (m.indices.empty() || m.indices.size() % 3 != 0) {
     throw InputError(m.source + ": mesh has no triangles or an index count not a multiple of 3");
   }
@@ -25,6 +70,7 @@ MeshTable mesh_table(const mesh::Mesh& m, std::uint32_t label, bool may_cull) {
     if (i >= m.positions.size()) throw InputError(m.source + ": mesh index " + std::to_string(i) + " out of range");
   }
   MeshTable table;
+  table.parts = part_tables(m, textures);
   std::vector<Vertex>& vertices = table.geometry.vertices;
   vertices.resize(m.positions.size());
   std::vector<Eigen::Vector3f> normals = m.normals;
@@ -37,16 +83,22 @@ MeshTable mesh_table(const mesh::Mesh& m, std::uint32_t label, bool may_cull) {
     }
     for (auto& n : normals) n = n.norm() > 0 ? n.normalized() : Eigen::Vector3f::UnitZ();
   }
+  const bool has_uvs = m.uvs.size() == m.positions.size();
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const Eigen::Vector3f c = i < m.colours.size() ? m.colours[i] : Eigen::Vector3f(0.6f, 0.6f, 0.6f);
+    const Eigen::Vector2f uv = has_uvs ? m.uvs[i] : Eigen::Vector2f::Zero();
     vertices[i] = {{m.positions[i].x(), m.positions[i].y(), m.positions[i].z()},
                    {normals[i].x(), normals[i].y(), normals[i].z()},
-                   {decode_srgb(c.x()), decode_srgb(c.y()), decode_srgb(c.z())}};
+                   {decode_srgb(c.x()), decode_srgb(c.y()), decode_srgb(c.z())},
+                   {uv.x(), uv.y()}};
   }
   table.geometry.indices = m.indices;
   table.triangles = static_cast<std::int64_t>(m.indices.size() / 3);
   table.label = label;
-  table.cull = may_cull && outward_oriented(m);
+  // A cut-out's back shows through its holes.
+  const bool cutouts = std::any_of(table.parts.begin(), table.parts.end(),
+                                   [](const PartTable& p) { return p.look.style == PartStyle::kCutout; });
+  table.cull = may_cull && !cutouts && outward_oriented(m);
   return table;
 }
 
@@ -78,14 +130,15 @@ void add_models(const field::Field& field, const mesh::ModelMeshes& model_meshes
       }
       for (const auto& p : mesh->positions) radii[m] = std::max(radii[m], (p.cast<double>() - centres[m]).norm());
       // Lavender is solid; weeds' blades and leaves are single-sided sheets.
-      out.meshes.push_back(mesh_table(*mesh, model.label, lavender));
+      out.meshes.push_back(mesh_table(*mesh, model.label, lavender, out.textures));
       model.mesh[std::size_t(l)] = static_cast<int>(out.meshes.size()) - 1;
       coarsest = mesh;
     }
     const Reach reach = lavender ? Reach::kFarthest : Reach::kMean;
+    const mesh::Mesh lathe_source = texture_colours(*coarsest);
     for (int l = kFirstBlobLevel; l < kLevels; ++l) {
       const int segments = kBlobSegments[std::size_t(l - kFirstBlobLevel)];
-      out.meshes.push_back(mesh_table(far_mesh(*coarsest, reach, segments), model.label, true));
+      out.meshes.push_back(mesh_table(far_mesh(lathe_source, reach, segments), model.label, true, out.textures));
       model.mesh[std::size_t(l)] = static_cast<int>(out.meshes.size()) - 1;
     }
     out.models.push_back(model);
@@ -115,7 +168,7 @@ void add_models(const field::Field& field, const mesh::ModelMeshes& model_meshes
 BakedLevels bake_levels(const SceneTables& t) {
   BakedLevels out;
   std::vector<std::vector<std::uint32_t>> batch_indices;
-  out.ranges.assign(t.instances.size(), {});
+  out.spans.assign(t.instances.size(), {});
   // Level by level, so that the batches come in level order, as draws want.
   for (int level = kFirstBakedLevel; level < kLevels; ++level) {
     for (std::size_t i = 0; i < t.instances.size(); ++i) {
@@ -123,13 +176,6 @@ BakedLevels bake_levels(const SceneTables& t) {
       const InstanceData& d = s.data;
       const float scale = d.position_scale[3], c = d.cos_sin[0], sn = d.cos_sin[1];
       const MeshTable& mesh = t.meshes[std::size_t(t.models[std::size_t(s.model)].mesh[std::size_t(level)])];
-      const Batch key{level, mesh.label, mesh.cull};
-      std::size_t b = 0;
-      while (b < out.batches.size() && !(out.batches[b].level == key.level && out.batches[b].label == key.label &&
-                                         out.batches[b].cull == key.cull)) {
-        ++b;
-      }
-      if (b == out.batches.size()) out.batches.push_back(key), batch_indices.emplace_back();
       // The placement of the scene shader's place(), in float as there.
       const auto base = static_cast<std::uint32_t>(out.geometry.vertices.size());
       for (Vertex v : mesh.geometry.vertices) {
@@ -143,12 +189,20 @@ BakedLevels bake_levels(const SceneTables& t) {
         for (int k = 0; k < 3; ++k) v.colour[k] *= d.tint[k];
         out.geometry.vertices.push_back(v);
       }
-      std::vector<std::uint32_t>& indices = batch_indices[b];
-      BakedRange& r = out.ranges[i][std::size_t(level - kFirstBakedLevel)];
-      r.batch = static_cast<int>(b);
-      r.offset = indices.size() * sizeof(std::uint32_t);  // within the batch, until the batches are joined
-      r.count = static_cast<int>(mesh.geometry.indices.size());
-      for (std::uint32_t k : mesh.geometry.indices) indices.push_back(base + k);
+      // A range per part, in the batch of its level, label, culling and look.
+      RangeSpan& span = out.spans[i][std::size_t(level - kFirstBakedLevel)];
+      span = {static_cast<std::uint32_t>(out.ranges.size()), static_cast<std::uint32_t>(mesh.parts.size())};
+      for (const PartTable& part : mesh.parts) {
+        const Batch key{level, mesh.label, mesh.cull, part.look};
+        const auto b = static_cast<std::size_t>(std::find(out.batches.begin(), out.batches.end(), key) -
+                                                out.batches.begin());
+        if (b == out.batches.size()) out.batches.push_back(key), batch_indices.emplace_back();
+        std::vector<std::uint32_t>& indices = batch_indices[b];
+        // Offsets within the batch, until the batches are joined.
+        out.ranges.push_back({static_cast<int>(b), part.count, indices.size() * sizeof(std::uint32_t)});
+        const auto first = mesh.geometry.indices.begin() + static_cast<long>(part.offset / sizeof(std::uint32_t));
+        for (auto k = first; k != first + part.count; ++k) indices.push_back(base + *k);
+      }
     }
   }
   // One index buffer, batch after batch.
@@ -157,9 +211,7 @@ BakedLevels bake_levels(const SceneTables& t) {
     batch_start.push_back(out.geometry.indices.size() * sizeof(std::uint32_t));
     out.geometry.indices.insert(out.geometry.indices.end(), b.begin(), b.end());
   }
-  for (auto& levels : out.ranges) {
-    for (BakedRange& r : levels) r.offset += batch_start[std::size_t(r.batch)];
-  }
+  for (BakedRange& r : out.ranges) r.offset += batch_start[std::size_t(r.batch)];
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,12 +28,34 @@ inline constexpr int kCoarseLevel = 2;     // the shadow map draws every caster 
 inline constexpr int kFirstBakedLevel = kCoarseLevel;  // coarse, far and distant: drawn from baked geometry
 inline constexpr int kBakedLevels = kLevels - kFirstBakedLevel;
 
+// How a part of a mesh is drawn: vertex colours only; times a base-colour
+// texture; or times a texture whose texels below a cutoff are not drawn
+// (leaf cut-outs). Each pass has a program per style (gl_objects.h).
+enum class PartStyle { kColours, kTextured, kCutout };
+inline constexpr int kPartStyles = 3;
+
+// What a run of a mesh's triangles is drawn with.
+struct Look {
+  PartStyle style = PartStyle::kColours;
+  int texture = -1;            // index into SceneTables::textures; -1 with kColours
+  float cutoff = 0;            // kCutout: alpha below this is not drawn
+  bool operator==(const Look&) const = default;
+};
+
+// A run of a mesh's indices drawn with one look.
+struct PartTable {
+  Look look;
+  std::size_t offset = 0;      // bytes into the mesh's index buffer
+  int count = 0;               // indices
+};
+
 // One mesh as uploaded: vertices in the model's frame, colours linear.
 struct MeshTable {
   Geometry geometry;           // emptied once uploaded
+  std::vector<PartTable> parts;  // cover the indices in order; one for a mesh without textures
   std::int64_t triangles = 0;
   std::uint32_t label = 0;     // a perception::Label: the model's
-  bool cull = false;           // back faces skipped: closed and outward (far_mesh.h)
+  bool cull = false;           // back faces skipped: closed and outward (far_mesh.h), no cut-outs
 };
 
 struct ModelTable {
@@ -63,19 +86,29 @@ struct Batch {
   int level = kFirstBakedLevel;
   std::uint32_t label = 0;
   bool cull = false;
+  Look look;
+  bool operator==(const Batch&) const = default;
 };
 struct BakedRange {
   int batch = -1;
   int count = 0;           // indices
   std::size_t offset = 0;  // bytes into the baked index buffer
 };
+// An instance's ranges at one level: one per part of its mesh.
+struct RangeSpan {
+  std::uint32_t first = 0;  // into BakedLevels::ranges
+  std::uint32_t count = 0;
+};
 struct BakedLevels {
   Geometry geometry;  // every batch's, batch after batch; emptied once uploaded
   std::vector<Batch> batches;
-  std::vector<std::array<BakedRange, kBakedLevels>> ranges;  // per instance, per baked level
+  std::vector<BakedRange> ranges;
+  std::vector<std::array<RangeSpan, kBakedLevels>> spans;  // per instance, per baked level
 };
 
 struct SceneTables {
+  // Every distinct base-colour texture of the meshes; released once uploaded.
+  std::vector<std::shared_ptr<const mesh::Texture>> textures;
   std::vector<MeshTable> meshes;
   std::vector<ModelTable> models;         // like Field::models
   std::vector<PlacedInstance> instances;  // Field::plants, then Field::weeds
@@ -84,8 +117,10 @@ struct SceneTables {
 };
 
 // Throws InputError when `meshes` does not match field.models, a model has
-// no fine mesh, a mesh has no triangles or an index out of range, an
-// instance names a model that does not exist, or the terrain grid is bad.
+// no fine mesh, a mesh has no triangles or an index out of range, its parts
+// do not cover its indices in order or name a material it lacks, a
+// textured mesh lacks a uv per vertex or a texture its texels, an instance
+// names a model that does not exist, or the terrain grid is bad.
 SceneTables build_scene_tables(const field::Field& field, const mesh::ModelMeshes& meshes);
 
 }  // namespace lavender::render

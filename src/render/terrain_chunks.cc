@@ -36,7 +36,8 @@ TerrainChunks build_terrain_chunks(const field::Terrain& t) {
       const Eigen::Vector3f c = coloured ? t.colour[i] : Eigen::Vector3f(0.22f, 0.14f, 0.08f);
       vertices[i] = {{float(t.origin_x_m + ix * t.cell_m), float(t.origin_y_m + iy * t.cell_m), float(h(ix, iy))},
                      {float(n.x()), float(n.y()), float(n.z())},
-                     {decode_srgb(c.x()), decode_srgb(c.y()), decode_srgb(c.z())}};
+                     {decode_srgb(c.x()), decode_srgb(c.y()), decode_srgb(c.z())},
+                     {0, 0}};
     }
   }
   for (int cy = 0; cy < t.ny - 1; cy += kChunkCells) {

@@ -1,7 +1,6 @@
 #include "lavender/sim/world.h"
 
 #include "lavender/field/generator.h"
-#include "lavender/field/models.h"
 #include "lavender/field/spec.h"
 #include "lavender/render/renderer.h"
 
@@ -12,7 +11,7 @@ field::Field make_field(const WorldRef& world, std::uint64_t run_seed) {
 }
 
 field::Field make_field(const field::WorldSpec& spec, const WorldRef& world, std::uint64_t run_seed) {
-  return field::generate_field(spec, world.seed_per_run ? run_seed : world.seed, field::assets_folder_for(world.file));
+  return field::generate_field(spec, world.seed_per_run ? run_seed : world.seed, world.file);
 }
 
 std::string world_spec_key(const WorldRef& world) {

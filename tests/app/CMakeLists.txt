@@ -29,3 +29,6 @@ lavender_test(docs_figures_test SOURCES docs_figures_test.cc DEPS lavender_testi
 
 # Plant damage, and the supervisor's interventions: counted, placed, reported.
 lavender_test(damage_supervisor_cli_test SOURCES damage_supervisor_cli_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock)
+
+# A world of plant and weed models from files (glTF written here, cropcraft's OBJ) through run, field, render, dataset.
+lavender_test(catalogue_cli_test SOURCES catalogue_cli_test.cc DEPS lavender_testing nlohmann_json::nlohmann_json GTest::gmock opencv_imgcodecs opencv_core)

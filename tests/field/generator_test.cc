@@ -13,7 +13,7 @@ namespace lavender::field {
 namespace {
 
 const ModelCatalog& catalog() {
-  static const ModelCatalog c = load_models(test::kAssets);
+  static const ModelCatalog c = read_catalogue(test::kAssets / kShippedCatalogue);
   return c;
 }
 
@@ -215,11 +215,12 @@ TEST(Terrain, BedsAreRaisedAndTheMeanIsZero) {
 
 TEST(Generator, MissingModelsAreInputErrors) {
   ModelCatalog empty;
-  empty.assets_dir = "nowhere";
+  empty.files = {"nowhere.yaml"};
   const std::string message =
       test::input_error([&] { generate_field(load_world(test::kRepo / "worlds/smoke.yaml"), 1, empty); });
-  EXPECT_NE(message.find("has no model of group mature"), std::string::npos) << message;
-  EXPECT_NE(test::input_error([] { load_models("nowhere"); }).find("nowhere/plants/models.yaml"), std::string::npos);
+  EXPECT_NE(message.find("nowhere.yaml: has no crop model of group mature"), std::string::npos) << message;
+  EXPECT_NE(test::input_error([] { read_catalogue("nowhere/plants/models.yaml"); }).find("nowhere/plants/models.yaml"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -6,10 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "lavender/common/error.h"
-#include "lavender/field/models.h"
+#include "lavender/field/catalogue.h"
 #include "lavender/mesh/mesh.h"
 #include "lavender/mesh/model_meshes.h"
 #include "lavender/mesh/ply.h"
+#include "mesh_test_util.h"
 
 namespace fs = std::filesystem;
 using lavender::InputError;
@@ -20,12 +21,7 @@ namespace {
 
 const fs::path kAssets = fs::path(LAVENDER_SOURCE_DIR) / "assets";
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("lavender_mesh_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using lavender::mesh::test::temp_dir;
 
 bool is_mesh_file(const fs::path& p) {
   const std::string ext = p.extension().string();
@@ -84,7 +80,7 @@ TEST(LoadMesh, BadFilesAreInputErrorsNamingTheFile) {
   }
 }
 
-TEST(ModelMeshes, LevelsLoadFromTheirPathsAndAnEmptyPathStaysNull) {
+TEST(ModelMeshes, LevelsLoadFromTheirPathsAndAnEmptyPathIsMadeFromTheFinerLevel) {
   const fs::path dir = temp_dir("levels");
   Mesh fine, coarse;
   fine.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
@@ -96,9 +92,10 @@ TEST(ModelMeshes, LevelsLoadFromTheirPathsAndAnEmptyPathStaysNull) {
   const auto levels = lavender::mesh::load_model_levels({dir / "fine.ply", "", dir / "coarse.ply"});
   ASSERT_TRUE(levels[0] && levels[2]);
   EXPECT_EQ(levels[0]->triangle_count(), 2u);
-  EXPECT_EQ(levels[1], nullptr);  // the renderer reuses the fine level there
+  EXPECT_EQ(levels[1], levels[0]);  // within the medium budget already: the fine level, shared
   EXPECT_EQ(levels[2]->triangle_count(), 1u);
   EXPECT_THROW(lavender::mesh::load_model_levels({dir / "missing.ply", "", ""}), InputError);
+  EXPECT_THROW(lavender::mesh::load_model_levels({"", dir / "fine.ply", ""}), InputError);  // fine is required
 }
 
 TEST(LoadMesh, EmptyFileOrFolderSaysSo) {
@@ -234,11 +231,11 @@ TEST(Assets, EveryMeshLoadsWithinItsTriangleBudget) {
 }
 
 TEST(Assets, ManifestMatchesTheMeshes) {
-  const auto catalog = lavender::field::load_models(kAssets);
+  const auto catalog = lavender::field::read_catalogue(kAssets / "plants/models.yaml");
   ASSERT_GE(catalog.models.size(), 13u);
   for (const auto& model : catalog.models) {
     SCOPED_TRACE(model.name);
-    const Mesh fine = load_mesh(model.lods[0]);
+    const Mesh fine = load_mesh(model.lods[0], model.load);
     float radius = 0;
     for (const auto& p : fine.positions) radius = std::max(radius, p.head<2>().norm());
     // The manifest rounds to 0.1 mm.
@@ -248,7 +245,8 @@ TEST(Assets, ManifestMatchesTheMeshes) {
     EXPECT_LT(model.core_radius_m, model.canopy_radius_m);
     // Coarser levels stay within the fine one's outline (5 % slack for their thicker spikes).
     for (int lod = 1; lod < 3; ++lod) {
-      const Mesh m = load_mesh(model.lods[lod]);
+      if (model.lods[lod].empty()) continue;  // made from the fine level
+      const Mesh m = load_mesh(model.lods[lod], model.load);
       EXPECT_LT(m.triangle_count(), fine.triangle_count());
       EXPECT_LE(m.bounds().max().z(), model.height_m * 1.05);
     }

@@ -13,7 +13,7 @@ set(python_env
   "PYTHONDONTWRITEBYTECODE=1")
 # The tests by name, as pytest would collect them (test_<name> functions;
 # parametrised ones by their ids).
-foreach(test_file IN ITEMS test_env.py test_external.py)
+foreach(test_file IN ITEMS test_env.py test_external.py test_catalogue.py)
   file(STRINGS ${test_file} test_lines REGEX "^def test_")
   foreach(line IN LISTS test_lines)
     string(REGEX REPLACE "^def (test_[a-z0-9_]+).*" "\\1" test "${line}")

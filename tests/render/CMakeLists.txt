@@ -11,7 +11,7 @@ lavender_test(depth_model_test
   DEPS lavender_render)
 # The renderer on a real EGL context (llvmpipe without a GPU).
 lavender_test(render_test
-  SOURCES renderer_test.cc d435_render_test.cc
+  SOURCES renderer_test.cc d435_render_test.cc shipped_frames_test.cc textured_render_test.cc
   DEPS lavender_render)
 lavender_test(render_cli_test
   SOURCES cli_test.cc

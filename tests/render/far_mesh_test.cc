@@ -1,12 +1,15 @@
 // The renderer's own far and distant levels and the back-face test, on the
 // CPU (src/render/far_mesh.h): triangle counts, the Cauchy mean-width rule,
-// the weeds' mean reach, ring colours.
+// the weeds' mean reach, ring colours, a texture's mean colour.
 #include "../../src/render/far_mesh.h"
+
+#include <array>
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "../../src/render/vertex.h"
 #include "test_scene.h"
 
 namespace lavender::render {
@@ -92,6 +95,37 @@ TEST(FarMesh, WeedsReachTheMeanDistanceAndRingsTakeTheirVerticesColours) {
   EXPECT_TRUE(weed.colours[5].isApprox(weed.colours[0]));
   EXPECT_NEAR(weed.positions[5].head<2>().norm(), 0.2 * widen, 1e-6);
   EXPECT_TRUE(weed.colours[10].isApprox(Eigen::Vector3f(1, 1, 1)));  // the apex's
+}
+
+TEST(TextureColours, MeanOfTheDrawnTexelsInLinearLight) {
+  using Texel = std::array<std::uint8_t, 4>;
+  // Black and white halves average to linear 0.5; the transparent column,
+  // red, counts only without a cutoff.
+  const auto t = testing::make_texture(3, 2, [](int x, int y) {
+    if (x == 2) return Texel{255, 0, 0, 0};
+    return (x + y) % 2 == 0 ? Texel{255, 255, 255, 255} : Texel{0, 0, 0, 255};
+  });
+  EXPECT_TRUE(mean_texture_colour(*t, 0.5f).isApprox(Eigen::Vector3f(0.5f, 0.5f, 0.5f), 1e-6f));
+  EXPECT_TRUE(mean_texture_colour(*t, 0.0f).isApprox(Eigen::Vector3f(2.0f / 3, 1.0f / 3, 1.0f / 3), 1e-6f));
+  const auto clear = testing::make_texture(1, 1, [](int, int) { return Texel{9, 9, 9, 0}; });
+  EXPECT_EQ(mean_texture_colour(*clear, 0.5f), Eigen::Vector3f::Ones());  // nothing drawn
+}
+
+TEST(TextureColours, TexturedPartsTakeTheirTexturesMean) {
+  using Texel = std::array<std::uint8_t, 4>;
+  // Linear (1, 0.5, 0.25) over a grey box: its colours times that, sRGB.
+  const auto t = testing::make_texture(1, 1, [](int, int) { return Texel{255, 188, 137, 255}; });
+  mesh::Mesh box = *testing::box_mesh(0.2, 0.2, 0.5, {0.5f, 0.5f, 0.5f});
+  box.uvs.assign(box.positions.size(), Eigen::Vector2f::Zero());
+  const mesh::Mesh textured = *testing::with_texture(box, t, false, /*keep_colours=*/true);
+  const mesh::Mesh out = texture_colours(textured);
+  EXPECT_TRUE(out.materials.empty() && out.parts.empty() && out.uvs.empty());
+  ASSERT_EQ(out.colours.size(), box.colours.size());
+  const Eigen::Vector3f mean = mean_texture_colour(*t, 0);
+  EXPECT_NEAR(mean.y(), 0.5f, 3e-3f);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.colours[0][c], encode_srgb(decode_srgb(0.5f) * mean[c]), 1e-6f) << c;
+  // Without a texture: the mesh as it is.
+  EXPECT_EQ(texture_colours(box).colours, box.colours);
 }
 
 TEST(OutwardOriented, ClosedOutwardMeshesOnly) {

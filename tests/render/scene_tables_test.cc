@@ -3,6 +3,7 @@
 // order, and the errors of malformed input.
 #include "../../src/render/scene_tables.h"
 
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -74,10 +75,14 @@ TEST(SceneTables, BakedBatchesComeInLevelOrderWithOneRangePerInstance) {
   ASSERT_EQ(t.baked.batches.size(), 6u);
   for (std::size_t b = 0; b < 6; ++b) EXPECT_EQ(t.baked.batches[b].level, kFirstBakedLevel + int(b / 2)) << b;
   EXPECT_FALSE(t.baked.batches[1].cull);  // the weed's own coarse mesh
-  ASSERT_EQ(t.baked.ranges.size(), 3u);
+  ASSERT_EQ(t.baked.spans.size(), 3u);
+  ASSERT_EQ(t.baked.ranges.size(), 9u);  // one part each, at three levels
+  for (const auto& levels : t.baked.spans) {
+    for (const RangeSpan& span : levels) EXPECT_EQ(span.count, 1u);
+  }
   // The two bushes share their coarse batch, one after the other.
-  const BakedRange& first = t.baked.ranges[0][0];
-  const BakedRange& second = t.baked.ranges[1][0];
+  const BakedRange& first = t.baked.ranges[t.baked.spans[0][0].first];
+  const BakedRange& second = t.baked.ranges[t.baked.spans[1][0].first];
   EXPECT_EQ(first.batch, second.batch);
   EXPECT_EQ(first.count, 36);
   EXPECT_EQ(second.offset, first.offset + 36 * sizeof(std::uint32_t));
@@ -94,10 +99,53 @@ TEST(SceneTables, BakedBatchesComeInLevelOrderWithOneRangePerInstance) {
   EXPECT_NEAR(apex.position[1], 0.0f, 1e-6);
   EXPECT_NEAR(apex.position[2], 0.1f, 1e-6);
   std::size_t indices = 0;
-  for (const auto& r : t.baked.ranges) {
-    for (const BakedRange& l : r) indices += std::size_t(l.count);
-  }
+  for (const BakedRange& r : t.baked.ranges) indices += std::size_t(r.count);
   EXPECT_EQ(indices, t.baked.geometry.indices.size());
+}
+
+TEST(SceneTables, TexturedMeshesHaveAPartPerMaterialAndBatchesPerLook) {
+  using Texel = std::array<std::uint8_t, 4>;
+  const auto leaf = testing::make_texture(2, 2, [](int x, int) { return Texel{0, 200, 0, std::uint8_t(x * 255)}; });
+  // A box whose first two faces are cut-outs, the next two textured, the
+  // rest vertex colours; two models share the texture.
+  auto box = std::make_shared<mesh::Mesh>(*testing::box_mesh(0.2, 0.2, 0.8));
+  box->uvs.assign(box->positions.size(), Eigen::Vector2f(0.25f, 0.75f));
+  mesh::Material cut, solid;
+  cut.base_colour = solid.base_colour = leaf;
+  cut.alpha_test = true;
+  cut.alpha_cutoff = 0.4f;
+  box->materials = {cut, solid};
+  box->parts = {{0, 12, 0}, {12, 12, 1}, {24, 12, -1}};
+  field::Field field = testing::flat_field(-2, 2, -2, 2, 0.5);
+  mesh::ModelMeshes meshes;
+  for (auto kind : {field::InstanceKind::kLavender, field::InstanceKind::kWeed}) {
+    const int m = testing::add_model(field, meshes, kind, {box, nullptr, nullptr});
+    (kind == field::InstanceKind::kWeed ? field.weeds : field.plants).push_back(testing::instance(kind, m, {0, 0, 0}));
+  }
+  const SceneTables t = build_scene_tables(field, meshes);
+  ASSERT_EQ(t.textures.size(), 1u);
+  const MeshTable& bush = t.meshes[std::size_t(t.models[0].mesh[0])];
+  ASSERT_EQ(bush.parts.size(), 3u);
+  EXPECT_EQ(bush.parts[0].look, (Look{PartStyle::kCutout, 0, 0.4f}));
+  EXPECT_EQ(bush.parts[1].look, (Look{PartStyle::kTextured, 0, 0.0f}));
+  EXPECT_EQ(bush.parts[2].look, Look{});
+  EXPECT_EQ(bush.parts[2].offset, 24 * sizeof(std::uint32_t));
+  EXPECT_EQ(bush.parts[2].count, 12);
+  EXPECT_FALSE(bush.cull);  // closed and outward, but its cut-outs show its inside
+  // The lathes are vertex colours only.
+  EXPECT_EQ(t.meshes[std::size_t(t.models[0].mesh[3])].parts.size(), 1u);
+  EXPECT_EQ(t.meshes[std::size_t(t.models[0].mesh[3])].parts[0].look, Look{});
+  // Coarse: three looks for each of two labels; far and distant: one each.
+  ASSERT_EQ(t.baked.batches.size(), 6u + 2u + 2u);
+  EXPECT_EQ(t.baked.spans[0][0].count, 3u);
+  EXPECT_EQ(t.baked.spans[0][1].count, 1u);
+  const BakedRange& cut_range = t.baked.ranges[t.baked.spans[0][0].first];
+  EXPECT_EQ(t.baked.batches[std::size_t(cut_range.batch)].look.style, PartStyle::kCutout);
+  EXPECT_EQ(cut_range.count, 12);
+  // Baked vertices carry their uvs: the bush's coarse box first, the weed's
+  // distant lathe (none) last.
+  EXPECT_EQ(t.baked.geometry.vertices.front().uv[1], 0.75f);
+  EXPECT_EQ(t.baked.geometry.vertices.back().uv[1], 0.0f);
 }
 
 TEST(SceneTables, MalformedInputIsAnInputError) {

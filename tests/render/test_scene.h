@@ -1,8 +1,12 @@
 // Small scenes built in memory for the render tests: a flat field and boxes
 // as plant models, so expected pixels and depths can be worked out by hand;
-// and a Rig, one scene with its own Context and View.
+// textured quads and generated textures; and a Rig, one scene with its own
+// Context and View.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "lavender/field/field.h"
@@ -31,6 +35,66 @@ inline std::shared_ptr<const mesh::Mesh> box_mesh(double half_x, double half_y, 
   face({-x, y, 0}, {-x, y, z}, {x, y, z}, {x, y, 0});    // +y
   face({-x, -y, 0}, {x, -y, 0}, {x, -y, z}, {-x, -y, z});// -y
   m->source = "box";
+  return m;
+}
+
+// A w x h texture whose texel (x, y) (y = 0 the top row) is rgba(x, y).
+inline std::shared_ptr<const mesh::Texture> make_texture(
+    int w, int h, const std::function<std::array<std::uint8_t, 4>(int, int)>& rgba) {
+  auto t = std::make_shared<mesh::Texture>();
+  t->width = w;
+  t->height = h;
+  t->source = "generated";
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const auto texel = rgba(x, y);
+      t->rgba.insert(t->rgba.end(), texel.begin(), texel.end());
+      t->has_transparency = t->has_transparency || texel[3] < 255;
+    }
+  }
+  return t;
+}
+
+// `m` drawn with `texture` as one part; its vertex colours made white
+// unless `keep_colours`.
+inline std::shared_ptr<const mesh::Mesh> with_texture(const mesh::Mesh& m, std::shared_ptr<const mesh::Texture> texture,
+                                                      bool alpha_test, bool keep_colours = false) {
+  auto out = std::make_shared<mesh::Mesh>(m);
+  if (!keep_colours) out->colours.assign(out->positions.size(), Eigen::Vector3f::Ones());
+  mesh::Material material;
+  material.name = "leaf";
+  material.base_colour = std::move(texture);
+  material.alpha_test = alpha_test;
+  out->materials = {material};
+  out->parts = {{0, static_cast<std::uint32_t>(out->indices.size()), 0}};
+  return out;
+}
+
+// A vertical quad facing -x (a camera on the x axis looking along +x), y in
+// [-half_width, half_width], z in [0, height], untextured but with uvs: u
+// from the camera's left (+y) to its right, v from the top down.
+inline mesh::Mesh facing_quad(double half_width, double height) {
+  mesh::Mesh m;
+  const float w = float(half_width), h = float(height);
+  m.positions = {{0, w, h}, {0, -w, h}, {0, -w, 0}, {0, w, 0}};
+  m.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  m.normals.assign(4, -Eigen::Vector3f::UnitX());
+  m.colours.assign(4, Eigen::Vector3f::Ones());
+  m.indices = {0, 2, 1, 0, 3, 2};
+  m.source = "quad";
+  return m;
+}
+
+// A horizontal quad facing up at `z` over [x0, x1] x [y0, y1], uvs over it.
+inline mesh::Mesh level_quad(double x0, double x1, double y0, double y1, double z) {
+  mesh::Mesh m;
+  const float a = float(x0), b = float(x1), c = float(y0), d = float(y1), h = float(z);
+  m.positions = {{a, c, h}, {b, c, h}, {b, d, h}, {a, d, h}};
+  m.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  m.normals.assign(4, Eigen::Vector3f::UnitZ());
+  m.colours.assign(4, Eigen::Vector3f::Ones());
+  m.indices = {0, 1, 2, 0, 2, 3};
+  m.source = "canopy";
   return m;
 }
 

@@ -1,5 +1,5 @@
-add_library(lavender_testing STATIC cli.cc)
+add_library(lavender_testing STATIC cli.cc gltf_plant.cc)
 target_include_directories(lavender_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lavender_testing PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(lavender_testing PUBLIC nlohmann_json::nlohmann_json PRIVATE lavender_html opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(lavender_testing PRIVATE LAVENDER_BINARY="$<TARGET_FILE:lavender>")
 add_dependencies(lavender_testing lavender)

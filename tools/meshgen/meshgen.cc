@@ -168,7 +168,7 @@ Made make_lavender(lavender::field::GrowthStage stage, int variant) {
   Made out;
   out.group = lavender::field::stage_name(stage);
   out.name = "lavender_" + out.group + "_" + std::to_string(variant);
-  out.kind = "lavender";
+  out.kind = "crop";
   out.core_radius = static_cast<float>(shape.core_radius_m);
   Rng rng = Rng(2024).stream(out.name);
 
@@ -376,12 +376,14 @@ int main(int argc, char** argv) {
   for (int v = 0; v < 2; ++v) models.push_back(make_broadleaf(v));
 
   std::ostringstream manifest;
-  manifest << "# Plant and weed models. Written by tools/meshgen (see README.md); do not edit.\n"
+  manifest << "# The shipped catalogue of plant and weed models (docs/catalogue.md).\n"
+           << "# Written by tools/meshgen (see README.md); do not edit.\n"
            << "# Sizes are measured from the fine mesh at scale 1 (base at the origin, z up).\n"
-           << "generator: \"lavender-meshgen --out assets/plants\"\nmodels:\n";
+           << "description: \"lavender at three growth stages, grass and broadleaf weeds: lavender-meshgen --out "
+              "assets/plants\"\nmodels:\n";
   try {
     for (const Made& m : models) {
-      std::string lods, tris;
+      std::string lods, tris;  // the medium and coarse files; every level's triangles
       for (int lod = 0; lod < 3; ++lod) {
         const Mesh& mesh = m.lods[lod];
         if (mesh.triangle_count() > static_cast<std::size_t>(kMaxTriangles[lod])) {
@@ -391,7 +393,7 @@ int main(int argc, char** argv) {
         }
         const std::string file = m.name + "_lod" + std::to_string(lod) + ".ply";
         lavender::mesh::write_ply(out_dir / file, mesh, "lavender-meshgen " + m.name + " lod " + std::to_string(lod));
-        lods += (lod ? ", " : "") + file;
+        if (lod > 0) lods += (lod > 1 ? ", " : "") + file;
         tris += (lod ? ", " : "") + std::to_string(mesh.triangle_count());
       }
       float height = 0, canopy = 0;
@@ -399,9 +401,9 @@ int main(int argc, char** argv) {
         height = std::max(height, p.z());
         canopy = std::max(canopy, p.head<2>().norm());
       }
-      manifest << "  - name: " << m.name << "\n    kind: " << m.kind << "\n    group: " << m.group << "\n    lods: [" << lods
-               << "]\n    triangles: [" << tris << "]\n    height_m: " << num(height) << "\n    canopy_radius_m: "
-               << num(canopy) << "\n    core_radius_m: " << num(m.core_radius) << "\n";
+      manifest << "  - name: " << m.name << "\n    kind: " << m.kind << "\n    group: " << m.group << "\n    mesh: " << m.name
+               << "_lod0.ply\n    lods: [" << lods << "]  # triangles: " << tris << "\n    height_m: " << num(height)
+               << "\n    canopy_radius_m: " << num(canopy) << "\n    core: {radius_m: " << num(m.core_radius) << "}\n";
       std::cout << m.name << ": triangles " << tris << ", height " << num(height) << " m, canopy radius " << num(canopy)
                 << " m\n";
     }

@@ -19,20 +19,30 @@
 #include <Eigen/Core>
 
 #include "lavender/geometry/polyline.h"
+#include "lavender/mesh/mesh.h"
 
 namespace lavender::field {
 
+// kLavender is the crop (a catalogue's `kind: crop`), whatever the species:
+// it is what the crop label means.
 enum class InstanceKind { kLavender, kWeed };
 
-// A mesh model a plant or weed instance refers to, at three levels of detail.
+// A mesh model a plant or weed instance refers to, at three levels of detail,
+// as a catalogue lists it (catalogue.h).
 struct Model {
-  std::string name;                           // e.g. "lavender_mature_0"
+  std::string name;                           // e.g. "lavender_mature_0", unique in its field
   InstanceKind kind = InstanceKind::kLavender;
-  std::array<std::filesystem::path, 3> lods;  // fine (<=2000 tris), medium (<=500), coarse (<=120)
+  std::string group;                          // e.g. a growth stage, a weed type
+  std::filesystem::path catalogue;            // the catalogue file it comes from
+  // Fine, medium, coarse. An empty medium or coarse path: that level is
+  // made from the next finer one when the meshes load (mesh::LevelRule).
+  std::array<std::filesystem::path, 3> lods;
+  mesh::LoadOptions load;                     // the files' unit, up axis and origin
   // Sizes at scale 1, in the model's frame (base at the origin, z up).
   double height_m = 0;
   double canopy_radius_m = 0;
   double core_radius_m = 0;
+  double core_height_m = 0;                   // the woody core's cylinder, from the ground; 0: height_m
 };
 
 struct Instance {
@@ -44,6 +54,7 @@ struct Instance {
   double height_m = 0;           // after scaling
   double canopy_radius_m = 0;    // foliage: brushing it is counted, not a failure
   double core_radius_m = 0;      // woody core: touching it is a collision (failure)
+  double core_height_m = 0;      // after scaling: the core's cylinder, from the ground; 0: height_m
   Eigen::Vector3f tint{1, 1, 1}; // multiplies the model's colours (flower colour variation)
   int row = -1;                  // row index for crop, -1 for weeds off the rows
   bool blocking = false;         // weeds: whether their core blocks the robot

@@ -1,4 +1,5 @@
-// The field generator: a pure function of (world spec, seed, model catalogue).
+// The field generator: a pure function of (world spec, seed, model catalogue
+// (catalogue.h: catalogue_for_world gives a world's)).
 // The same inputs give the same Field, bit for bit, on every machine: all
 // randomness comes from lavender::Rng streams named after what they place.
 #pragma once
@@ -7,7 +8,7 @@
 #include <filesystem>
 
 #include "lavender/field/field.h"
-#include "lavender/field/models.h"
+#include "lavender/field/catalogue.h"
 #include "lavender/field/spec.h"
 
 namespace lavender::field {
@@ -20,7 +21,7 @@ Field generate_field(const WorldSpec& spec, std::uint64_t seed, const ModelCatal
 // generate_field gives for any seed. For checking plans against a world.
 Field generate_layout(const WorldSpec& spec);
 
-// Loads the catalogue from `assets_dir` first (see models.h).
-Field generate_field(const WorldSpec& spec, std::uint64_t seed, const std::filesystem::path& assets_dir);
+// With the world's own catalogue (catalogue_for_world(spec, world_file)).
+Field generate_field(const WorldSpec& spec, std::uint64_t seed, const std::filesystem::path& world_file);
 
 }  // namespace lavender::field

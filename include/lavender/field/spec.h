@@ -55,30 +55,40 @@ struct RowsSpec {
 };
 
 struct PlantsSpec {
-  std::string growth_stage = "mature";  // young | mature | blooming
-  double size_scale = 1.0;              // multiplies the stage's sizes (height, canopy, core)
+  std::string catalogue;                // the crop's catalogue file (catalogue.h); "": the shipped lavender
+  std::string growth_stage = "mature";  // the catalogue's group to plant: young | mature | blooming in the shipped one
+  std::vector<std::string> models;      // names of the catalogue's crop models to plant instead of a group's
+  double size_scale = 1.0;              // multiplies the models' sizes (height, canopy, core)
   double size_sd = 0.08;                // relative sd of each plant's scale (clamped at 3 sd)
   double tint_sd = 0.06;                // sd of each plant's colour multiplier (flower colour variation)
 
   template <class V>
   void visit(V& v) {
-    v("growth_stage", growth_stage, config::one_of({"young", "mature", "blooming"}));
+    v("catalogue", catalogue);
+    v("growth_stage", growth_stage);
+    v("models", models);
     v("size_scale", size_scale, config::in_range(0.5, 1.5));
     v("size_sd", size_sd, config::in_range(0, 0.3));
     v("tint_sd", tint_sd, config::in_range(0, 0.3));
   }
+  // The shipped catalogue's groups are known without reading it.
+  void validate(const config::Checker& c) const;
 };
 
 struct WeedsSpec {
+  std::string catalogue;          // the weeds' catalogue file (catalogue.h); "": the shipped grass and broadleaf
+  std::vector<std::string> models;// names of its weed models to draw from; none: every weed model of it
   double density_per_m2 = 0;      // weeds per square metre of the chosen area
   double min_height_m = 0.2;
   double max_height_m = 1.2;      // the paper's field had weeds taller than the robot
   std::string where = "corridor"; // corridor | rows | both
-  double grass_share = 0.6;       // share of tall grass-like weeds; the rest are broadleaf
+  double grass_share = 0.6;       // shipped catalogue: share of tall grass-like weeds; the rest are broadleaf
   bool blocking = false;          // whether a weed's core counts as a collision
 
   template <class V>
   void visit(V& v) {
+    v("catalogue", catalogue);
+    v("models", models);
     v("density_per_m2", density_per_m2, config::in_range(0, 20));
     v("min_height_m", min_height_m, config::positive());
     v("max_height_m", max_height_m, config::in_range(0, 2.5));
@@ -139,7 +149,9 @@ struct WorldSpec {
 };
 
 // The nominal widest canopy diameter a spec allows (3 sd above the mean
-// scale), the figure the pitch is checked against.
+// scale), the figure the pitch is checked against before the models load:
+// the shipped stage's; 0 for another catalogue (the generator checks the
+// models' own sizes).
 double max_canopy_diameter_m(const PlantsSpec& plants);
 
 // Reads a world file with overrides ("rows.pitch_m=1.4") applied; throws

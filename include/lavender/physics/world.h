@@ -14,7 +14,7 @@
 // Each tick reads: set_command(...) -> step() -> robot_state(), events().
 //
 // Collisions and brushes:
-// - A plant's woody core (a static cylinder of core_radius_m and height_m,
+// - A plant's woody core (a static cylinder of core_radius_m and core_height_m,
 //   grouped with its neighbours in one compound per 3 m x 1 m tile) is solid:
 //   a contact within 1 mm with any robot collision shape is a collision event
 //   (a run failure, docs/metrics.md#collision-and-brush). Weeds have a core

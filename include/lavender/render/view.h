@@ -9,10 +9,17 @@
 //
 // Per frame it culls instances and terrain chunks against the view frustum
 // on the CPU, picks each one's level of detail by distance, and draws each
-// (model, level) near the camera with one instanced call and the baked
-// coarse, far and distant levels as merged index ranges. Lavender meshes
-// that are closed and wound outwards skip their back faces; weeds
-// (single-sided blades and leaves) and the terrain do not. Terrain chunks
+// (model, level) near the camera with one instanced call per part (one for a
+// mesh without textures) and the baked coarse, far and distant levels as
+// merged index ranges. A part's colour is its vertex colours, lit per
+// vertex, times its base-colour texture where it has one; an alpha-tested
+// part (mesh::Material::alpha_test) is not drawn where its texels are
+// transparent, in colour, labels, depth and the shadow map alike. Labels
+// are the model's kind, never the texture's. The far and distant levels are
+// lathes in the vertex colours times the texture's mean colour. Lavender
+// meshes that are closed and wound outwards, with no alpha-tested part,
+// skip their back faces; weeds (single-sided blades and leaves) and the
+// terrain do not. Terrain chunks
 // draw their crack-hiding skirts only towards a neighbour at another stride.
 //
 // Threading: as its Scene's Context (context.h): one thread at a time. The
