@@ -1,6 +1,7 @@
 #include "texture.h"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,10 +12,39 @@
 namespace lavender::mesh {
 namespace {
 
+// Width and height as a PNG's IHDR or a JPEG's start-of-frame gives them;
+// nullopt when the header is cut short (the decoder then refuses it).
+std::optional<cv::Size2l> header_size(std::string_view b) {
+  const auto at = [&](std::size_t i) { return static_cast<long>(static_cast<unsigned char>(b[i])); };
+  const auto be16 = [&](std::size_t i) { return (at(i) << 8) | at(i + 1); };
+  if (b.starts_with("\x89PNG")) {
+    if (b.size() < 24) return std::nullopt;
+    return cv::Size2l((be16(16) << 16) | be16(18), (be16(20) << 16) | be16(22));
+  }
+  // JPEG: markers FF xx, each segment after the first two bytes led by its length.
+  for (std::size_t i = 2; i + 9 <= b.size();) {
+    if (at(i) != 0xFF) return std::nullopt;
+    const long marker = at(i + 1);
+    if (marker == 0xFF) {  // fill byte
+      ++i;
+      continue;
+    }
+    if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+      return cv::Size2l(be16(i + 7), be16(i + 5));  // SOFn: length, precision, height, width
+    }
+    i += 2 + static_cast<std::size_t>(be16(i + 2));
+  }
+  return std::nullopt;
+}
+
 // The image as OpenCV decodes it (any channels, 8 bits); only PNG and JPEG
 // reach OpenCV, so no other decoder sees the bytes.
 cv::Mat decode(std::string_view bytes, const std::string& source) {
   if (!is_png_or_jpeg(bytes)) throw InputError(source + ": the image is not PNG or JPEG");
+  if (const auto size = header_size(bytes); size && (size->width > kMaxTextureSide || size->height > kMaxTextureSide)) {
+    throw InputError(source + ": the image is " + std::to_string(size->width) + " x " + std::to_string(size->height) +
+                     " px, more than " + std::to_string(kMaxTextureSide) + " px a side");
+  }
   cv::Mat image;
   try {
     const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));

@@ -169,6 +169,30 @@ TEST(Textured, ObjUvsPutTheImagesTopRowAtVZero) {
   for (const auto& c : m.colours) EXPECT_EQ(c, Eigen::Vector3f::Ones());
 }
 
+TEST(Textured, AnImageTooLargeIsRefusedFromItsHeaderBeforeDecoding) {
+  const fs::path dir = temp_dir("obj_huge");
+  write_text(dir / "quad.obj", kQuadObj);
+  write_text(dir / "quad.mtl", "newmtl leaf\nmap_Kd leaf.png\n");
+  // A real image's header with its size raised to 100000 x 4 (PNG) and 4 x 60000 (JPEG).
+  std::vector<std::uint8_t> png, jpeg;
+  cv::imencode(".png", red_over_blue(false), png);
+  png[16] = 0, png[17] = 0x01, png[18] = 0x86, png[19] = 0xA0;
+  write_text(dir / "leaf.png", std::string(png.begin(), png.end()));
+  EXPECT_THAT(input_error_of([&] { load_mesh(dir / "quad.obj"); }),
+              HasSubstr("leaf.png: the image is 100000 x 4 px, more than 8192 px a side"));
+  cv::imencode(".jpg", red_over_blue(false), jpeg);
+  for (std::size_t i = 2; i + 8 < jpeg.size(); i += 2 + (jpeg[i + 2] << 8 | jpeg[i + 3])) {
+    if (jpeg[i + 1] == 0xC0) {
+      jpeg[i + 5] = 0xEA, jpeg[i + 6] = 0x60;  // height 60000
+      break;
+    }
+  }
+  write_text(dir / "quad.mtl", "newmtl leaf\nmap_Kd leaf.jpg\n");
+  write_text(dir / "leaf.jpg", std::string(jpeg.begin(), jpeg.end()));
+  EXPECT_THAT(input_error_of([&] { load_mesh(dir / "quad.obj"); }),
+              HasSubstr("leaf.jpg: the image is 4 x 60000 px, more than 8192 px a side"));
+}
+
 TEST(Textured, ObjKdTintsAndMapDBecomesAlpha) {
   const fs::path dir = temp_dir("obj_map_d");
   write_text(dir / "quad.obj", kQuadObj);
