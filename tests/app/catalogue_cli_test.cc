@@ -1,8 +1,8 @@
 // A world of plant and weed models from files (docs/catalogue.md) through
 // every command: glTF models the test writes (textured, cut-out leaves, a
 // .gltf and a .glb), and cropcraft's OBJ maize and knotweed with their MTL
-// and JPEG when ../shared/testdata is there. Bad models stop a run before it
-// starts, naming the file.
+// and JPEG when the test data folder (LAVENDER_TESTDATA_DIR) is there. Bad
+// models stop a run before it starts, naming the file.
 #include <filesystem>
 #include <fstream>
 #include <set>

@@ -1,6 +1,7 @@
 // Catalogues: the shipped one as before, models from other projects' files
-// (cropcraft's maize and polygonum, when ../shared/testdata is there), and
-// every bad catalogue refused with its file, key and rule.
+// (cropcraft's maize and polygonum, when the test data folder
+// LAVENDER_TESTDATA_DIR is there), and every bad catalogue refused with its
+// file, key and rule.
 #include "lavender/field/catalogue.h"
 
 #include <fstream>
