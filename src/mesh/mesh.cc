@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -57,21 +58,46 @@ class MaterialTable {
     return at->second;
   }
 
-  // The colour of the vertices of a mesh without vertex colours: the file's
-  // diffuse (base) colour, else white under a texture, else the default.
-  Eigen::Vector3f colour(unsigned k, bool textured) const {
-    const Eigen::Vector3f fallback = textured ? Eigen::Vector3f::Ones() : options_.default_colour;
-    if (k >= scene_.mNumMaterials) return fallback;
+  // Vertex i's colour, sRGB-encoded (Mesh::colours): the file's vertex
+  // colours, else `given` (material_colour), else white under a texture,
+  // else the default. glTF's are linear and multiply (baseColorFactor x
+  // COLOR_0); the other formats' are taken as written, display colours.
+  Eigen::Vector3f vertex_colour(const std::optional<Eigen::Vector3f>& given, const aiMesh& m, unsigned i,
+                                bool textured) const {
+    const std::optional<Eigen::Vector3f> vertex =
+        m.HasVertexColors(0) ? std::optional(Eigen::Vector3f(m.mColors[0][i].r, m.mColors[0][i].g, m.mColors[0][i].b))
+                             : std::nullopt;
+    if (!given && !vertex) return textured ? Eigen::Vector3f::Ones() : options_.default_colour;
+    if (!gltf()) return vertex ? *vertex : *given;
+    const Eigen::Vector3f one = Eigen::Vector3f::Ones();
+    return vertex.value_or(one).cwiseProduct(given.value_or(one)).unaryExpr([](float c) { return encode_srgb(c); });
+  }
+
+  // The material's diffuse (base) colour, as the file gives it.
+  std::optional<Eigen::Vector3f> material_colour(unsigned k) const {
+    if (k >= scene_.mNumMaterials) return std::nullopt;
     const aiMaterial& material = *scene_.mMaterials[k];
-    if (lower_extension(file_) == ".obj" && !obj_gives_colour(material)) return fallback;  // assimp fills in 0.6 grey
+    if (lower_extension(file_) == ".obj" && !obj_gives_colour(material)) return std::nullopt;  // assimp fills in 0.6 grey
     aiColor4D c;
     if (material.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || material.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
-      return {c.r, c.g, c.b};
+      return Eigen::Vector3f(c.r, c.g, c.b);
     }
-    return fallback;
+    return std::nullopt;
   }
 
  private:
+  bool gltf() const {
+    const std::string extension = lower_extension(file_);
+    return extension == ".gltf" || extension == ".glb";
+  }
+
+  // sRGB's encoding of a linear value in [0, 1].
+  // In double, so that 1 stays exactly 1.
+  static float encode_srgb(float linear) {
+    const double c = std::clamp(double(linear), 0.0, 1.0);
+    return float(c <= 0.0031308 ? 12.92 * c : std::min(1.0, 1.055 * std::pow(c, 1.0 / 2.4) - 0.055));
+  }
+
   bool obj_gives_colour(const aiMaterial& material) const {
     const std::string name = material.GetName().C_Str();
     return std::any_of(obj_materials_.begin(), obj_materials_.end(),
@@ -184,19 +210,14 @@ void append_mesh(const aiMesh& m, const aiMatrix4x4& transform, const aiMatrix3x
   if (textured && !m.HasTextureCoords(0)) {
     throw InputError(out.source + ": mesh '" + m.mName.C_Str() + "' has a texture but no texture coordinates");
   }
-  const Eigen::Vector3f flat = materials.colour(m.mMaterialIndex, textured);
+  const std::optional<Eigen::Vector3f> given = materials.material_colour(m.mMaterialIndex);
   for (unsigned i = 0; i < m.mNumVertices; ++i) {
     const aiVector3D p = transform * m.mVertices[i];
     out.positions.push_back(to_z_up(p * options.scale, options.up) + options.offset);
     aiVector3D n = m.HasNormals() ? normal_transform * m.mNormals[i] : aiVector3D(0, 0, 1);
     if (n.SquareLength() > 0) n.Normalize();
     out.normals.push_back(to_z_up(n, options.up));
-    if (m.HasVertexColors(0)) {
-      const aiColor4D& c = m.mColors[0][i];
-      out.colours.emplace_back(c.r, c.g, c.b);
-    } else {
-      out.colours.push_back(flat);
-    }
+    out.colours.push_back(materials.vertex_colour(given, m, i, textured));
     // assimp's v runs bottom to top (OpenGL's); Mesh::uvs' from the image's first row.
     const aiVector3D uv = textured ? m.mTextureCoords[0][i] : aiVector3D(0, 1, 0);
     out.uvs.emplace_back(uv.x, 1.0f - uv.y);

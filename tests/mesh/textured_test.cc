@@ -255,6 +255,11 @@ TEST(Textured, GltfWithADataBufferAndAnExternalPngWithAlpha) {
   const Mesh blended = write({{"alphaMode", "BLEND"}});
   EXPECT_TRUE(blended.materials[0].alpha_test);
   EXPECT_FLOAT_EQ(blended.materials[0].alpha_cutoff, 0.5f);
+  // glTF's colours are linear: a factor of 0.214 is sRGB's 0.5.
+  nlohmann::json factor = quad_gltf(buffer, {{"uri", "leaf.png"}}, {});
+  factor["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {0.2140411, 0.2140411, 0.2140411, 1.0};
+  write_text(dir / "quad.gltf", factor.dump());
+  for (const auto& c : load_mesh(dir / "quad.gltf").colours) EXPECT_NEAR(c.x(), 0.5f, 1e-4f);
 }
 
 TEST(Textured, UpAxisYAndOffset) {
