@@ -156,6 +156,7 @@ struct FileChecks {
   std::map<std::string, std::vector<std::filesystem::path>> urdfs;  // loaded and found good: their mesh files
   std::map<std::string, field::Field> layouts; // by world file and overrides
   std::map<std::string, std::vector<field::ModelInput>> plant_files;  // by world spec: catalogues, then what their models read
+  std::map<std::vector<std::string>, std::vector<field::ModelInput>> catalogues;  // the same, by catalogue files
   InputHasher hasher;
   std::shared_ptr<LoadedInputs> loaded = std::make_shared<LoadedInputs>();  // kept for the runs
 };
@@ -236,16 +237,21 @@ void check_robot(const ScenarioParams& p, const std::string& origin, FileChecks&
   checks.loaded->robots.emplace(p.robot.urdf, std::move(robot));
 }
 
-// The catalogues a world's fields are made from, their models checked
-// (every mesh, material and image loads), and the files they read, once
-// for each world file and overrides.
+// The catalogues a world's fields are made from, checked against the world
+// for each world file and overrides, and their models (every mesh, material
+// and image loads) once for each set of catalogue files: a sweep of 40
+// worlds of one catalogue loads its meshes once, not 40 times.
 void check_plants(const ScenarioParams& p, const config::Document& doc, FileChecks& checks) {
   const std::string key = world_spec_key(p.world);
   if (checks.plant_files.count(key) != 0) return;
   layout_of(p, doc, checks);  // the spec, read once
   const field::ModelCatalog catalogue = field::catalogue_for_world(checks.loaded->world_specs.at(key), p.world.file);
-  field::check_catalogue_meshes(catalogue);
-  checks.plant_files.emplace(key, field::catalogue_inputs(catalogue));
+  auto it = checks.catalogues.find(catalogue.files);
+  if (it == checks.catalogues.end()) {
+    field::check_catalogue_meshes(catalogue);
+    it = checks.catalogues.emplace(catalogue.files, field::catalogue_inputs(catalogue)).first;
+  }
+  checks.plant_files.emplace(key, it->second);
 }
 
 // Every file the run reads, hashed (provenance.h).
