@@ -54,7 +54,7 @@ World& world() {
     const std::filesystem::path root = LAVENDER_SOURCE_DIR;
     const field::WorldSpec spec = field::load_world(root / "worlds/tuscania_a.yaml");
     w.field = field::generate_field(spec, 1, root / "assets");
-    w.meshes = render::load_model_meshes(w.field);
+    w.meshes = lavender::field::load_model_meshes(w.field.models);
     w.context = std::make_unique<render::Context>();
     w.field_view = std::make_unique<render::FieldView>(*w.context, w.field, w.meshes);
     w.view = &w.field_view->view();

@@ -217,9 +217,10 @@ int cmd_dataset(const Argv& argv) {
   }
   // Every world and its models checked before any work.
   std::vector<field::ModelCatalog> catalogues;
+  std::vector<mesh::ModelMeshes> meshes;  // each world's, for every field of it
   for (const auto& w : worlds) {
     catalogues.push_back(field::catalogue_for_world(field::load_world(w), w));
-    field::check_catalogue_meshes(catalogues.back());
+    meshes.push_back(field::check_catalogue_meshes(catalogues.back()));
   }
 
   const std::filesystem::path dir = *out;
@@ -234,7 +235,8 @@ int cmd_dataset(const Argv& argv) {
     const std::uint64_t field_seed = field_rng.next_u64() >> 16;  // readable in the index
     // A drawn stage may not fit a narrow world's pitch, and a world with its
     // own catalogue has its own groups; then keep the world's own.
-    const field::ModelCatalog& catalogue = catalogues[std::size_t(field_number) % worlds.size()];
+    const std::size_t world_index = std::size_t(field_number) % worlds.size();
+    const field::ModelCatalog& catalogue = catalogues[world_index];
     const std::vector<std::string> without_stage(draw.overrides.begin() + 1, draw.overrides.end());
     field::WorldSpec spec;
     try {
@@ -244,7 +246,7 @@ int cmd_dataset(const Argv& argv) {
       spec = field::load_world(world, without_stage);
     }
     const field::Field f = field::generate_field(spec, field_seed, catalogue);
-    render::FieldView field_view(context, f, render::load_model_meshes(f));
+    render::FieldView field_view(context, f, meshes[world_index]);  // f's models are its catalogue's
     render::View& view = field_view.view();
     for (int i = first; i < std::min(frames, first + per_field); ++i) {
       Rng rng = root.stream("frame " + std::to_string(i));

@@ -147,10 +147,9 @@ int cmd_render(const Argv& argv) {
   const auto t0 = std::chrono::steady_clock::now();
   const field::WorldSpec spec = field::load_world(world, world_spec_sets(world_sets, "render"));
   const field::ModelCatalog catalogue = field::catalogue_for_world(spec, world, assets);
-  field::check_catalogue_meshes(catalogue);
+  const mesh::ModelMeshes meshes = field::check_catalogue_meshes(catalogue);  // the field's: its models are the catalogue's
   const field::Field f = field::generate_field(spec, seed, catalogue);
   check_on_terrain(f.terrain, pose, *pose_text);
-  const mesh::ModelMeshes meshes = render::load_model_meshes(f);
   const std::filesystem::path dir = *out;
   const io::OutputFolder folder(dir, output_rule(*args, "--out " + dir.string()));
   const auto t1 = std::chrono::steady_clock::now();

@@ -160,15 +160,25 @@ ModelCatalog read_catalogue(const std::filesystem::path& file) {
   return catalogue;
 }
 
-void check_catalogue_meshes(const ModelCatalog& catalogue) {
-  for (const Model& m : catalogue.models) {
-    const std::string where = m.catalogue.string() + ": model " + m.name;
-    mesh::ModelLevels levels;
+mesh::ModelMeshes load_model_meshes(const std::vector<Model>& models) {
+  mesh::ModelMeshes meshes;
+  meshes.reserve(models.size());
+  for (const Model& m : models) {
     try {
-      levels = mesh::load_model_levels(m.lods, m.load);
+      meshes.push_back(mesh::load_model_levels(m.lods, m.load));
     } catch (const InputError& e) {
-      throw InputError(where + ": " + e.what());
+      throw InputError(m.catalogue.string() + ": model " + m.name + ": " + e.what());
     }
+  }
+  return meshes;
+}
+
+mesh::ModelMeshes check_catalogue_meshes(const ModelCatalog& catalogue) {
+  mesh::ModelMeshes meshes = load_model_meshes(catalogue.models);
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const Model& m = catalogue.models[i];
+    const mesh::ModelLevels& levels = meshes[i];
+    const std::string where = m.catalogue.string() + ": model " + m.name;
     for (std::size_t l = 0; l < levels.size(); ++l) {
       if (m.lods[l].empty()) continue;  // made here, within the level's budget
       const std::size_t triangles = levels[l]->triangle_count();
@@ -187,6 +197,7 @@ void check_catalogue_meshes(const ModelCatalog& catalogue) {
                        "; is the file in another unit? set scale (0.01 for cm, 0.001 for mm)");
     }
   }
+  return meshes;
 }
 
 ModelCatalog catalogue_for_world(const WorldSpec& spec, const std::filesystem::path& world_file,

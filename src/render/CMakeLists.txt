@@ -5,7 +5,7 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 lavender_module(render
   SOURCES
     # the camera, lighting and quality settings, sensor noise and the D435 depth model
-    camera.cc on_terrain.cc lighting.cc params.cc noise.cc depth_model.cc field_meshes.cc
+    camera.cc on_terrain.cc lighting.cc params.cc noise.cc depth_model.cc
     # the CPU parts of a frame: no GL
     far_mesh.cc terrain_chunks.cc scene_tables.cc culling.cc projection.cc readback.cc
     # GL: the three lifetimes and the frame's passes

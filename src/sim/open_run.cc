@@ -4,6 +4,7 @@
 
 #include "lavender/common/stopwatch.h"
 #include "lavender/config/visit.h"
+#include "lavender/field/catalogue.h"
 #include "lavender/physics/static_scene.h"
 
 namespace lavender::sim {
@@ -87,7 +88,7 @@ std::shared_ptr<const mesh::ModelMeshes> RunCache::meshes(const field::Field& fi
   auto& cached = meshes_[key];
   if (!cached) {
     Stopwatch t(setup.meshes_s);
-    cached = std::make_shared<const mesh::ModelMeshes>(render::load_model_meshes(field));
+    cached = std::make_shared<const mesh::ModelMeshes>(field::load_model_meshes(field.models));
   }
   return cached;
 }

@@ -26,7 +26,7 @@ std::shared_ptr<const World> load_world(const WorldRef& world, const physics::Ro
   w->field = make_field(world, run_seed);
   w->robot = physics::load_urdf(robot.urdf);
   w->physics_scene = physics::StaticScene::build(w->field);
-  if (with_meshes) w->meshes = std::make_shared<const mesh::ModelMeshes>(render::load_model_meshes(w->field));
+  if (with_meshes) w->meshes = std::make_shared<const mesh::ModelMeshes>(field::load_model_meshes(w->field.models));
   return w;
 }
 

@@ -31,7 +31,7 @@ TEST(ShippedFrames, AreTheBytesOfBeforeTextures) {
   const std::filesystem::path root = LAVENDER_SOURCE_DIR;
   const std::filesystem::path world = root / "worlds/tuscania_a.yaml";
   const field::Field field = field::generate_field(field::load_world(world), 1, world);
-  const mesh::ModelMeshes meshes = load_model_meshes(field);
+  const mesh::ModelMeshes meshes = field::load_model_meshes(field.models);
   Context context;
   constexpr const char* kPinned = "llvmpipe (LLVM 15.0.6, 256 bits)";
   if (context.info().renderer != kPinned) {

@@ -18,6 +18,7 @@
 #include "lavender/config/visit.h"
 #include "lavender/field/field.h"
 #include "lavender/field/spec.h"
+#include "lavender/mesh/model_meshes.h"
 
 namespace lavender::field {
 
@@ -104,13 +105,18 @@ struct ModelCatalog {
 // for a bad key, a missing mesh file, or a mesh that does not load.
 ModelCatalog read_catalogue(const std::filesystem::path& file);
 
-// Everything read_catalogue does not: loads every level of every model with
-// its materials (the MTL and images an OBJ names, the buffers and images of
-// a glTF, each present and PNG or JPEG), refuses a level past
-// kMaxModelTriangles and a model whose height says it is in the wrong unit.
-// For the check before any run; the renderer loads the meshes again.
-// Throws InputError naming the catalogue, the model and the file.
-void check_catalogue_meshes(const ModelCatalog& catalogue);
+// Every level of every model, loaded with its materials (the MTL and images
+// an OBJ names, the buffers and images of a glTF, each present and PNG or
+// JPEG) and the levels a model does not bring made (mesh::LevelRule), in
+// the models' order: a Field's meshes as the renderer takes them. Throws
+// InputError naming the catalogue, the model and the file.
+mesh::ModelMeshes load_model_meshes(const std::vector<Model>& models);
+
+// Everything read_catalogue does not: the models' meshes loaded
+// (load_model_meshes), a level past kMaxModelTriangles and a model whose
+// height says it is in the wrong unit refused. For the check before any
+// run; returns the meshes, for a caller that renders the catalogue's field.
+mesh::ModelMeshes check_catalogue_meshes(const ModelCatalog& catalogue);
 
 // The models a world's fields are made from: the crop models of its
 // plants.catalogue, then the weed models of its weeds.catalogue (each the

@@ -8,7 +8,7 @@
 //   View    (view.h)     one per run: framebuffer, shadow-map cache, scratch
 //
 //   render::Context context;
-//   const render::Scene scene(context, field, render::load_model_meshes(field), params);
+//   const render::Scene scene(context, field, field::load_model_meshes(field.models), params);
 //   render::View view(scene);
 //   const render::RgbdFrame frame = view.render_from_base(base, camera, lighting.at(t), seed);
 //

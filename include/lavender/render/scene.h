@@ -46,9 +46,4 @@ class Scene {
   std::unique_ptr<SceneGpu> gpu_;
 };
 
-// The meshes of every model of the field, loaded with mesh::load_model_levels
-// from Field::models' paths (the generator resolves them under its assets
-// folder), as Scene takes them.
-mesh::ModelMeshes load_model_meshes(const field::Field& field);
-
 }  // namespace lavender::render
