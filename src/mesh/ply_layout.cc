@@ -1,5 +1,6 @@
 #include "ply_layout.h"
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -185,9 +186,22 @@ class Checker {
           if (t >= w.size()) fail(e.name + " " + std::to_string(k) + ": too few values");
           const std::string& s = w[t++];
           char* end = nullptr;
-          const double v = type.integer ? static_cast<double>(std::strtoll(s.c_str(), &end, 10)) : std::strtod(s.c_str(), &end);
+          if (!type.integer) {
+            const double v = std::strtod(s.c_str(), &end);
+            if (end == s.c_str() || end != s.c_str() + s.size()) fail(e.name + " " + std::to_string(k) + ": not a number: " + s);
+            return v;
+          }
+          errno = 0;
+          const long long v = std::strtoll(s.c_str(), &end, 10);
           if (end == s.c_str() || end != s.c_str() + s.size()) fail(e.name + " " + std::to_string(k) + ": not a number: " + s);
-          return v;
+          // Integer types are at most 32 bits, so a value strtoll clamps is out of range too.
+          const int bits = 8 * type.bytes;
+          const long long lo = type.is_signed ? -(1LL << (bits - 1)) : 0;
+          const long long hi = type.is_signed ? (1LL << (bits - 1)) - 1 : (1LL << bits) - 1;
+          if (errno == ERANGE || v < lo || v > hi) {
+            fail(e.name + " " + std::to_string(k) + ": " + s + " is out of the range of its integer type");
+          }
+          return static_cast<double>(v);
         };
         for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {
           const Property& p = e.properties[pi];
@@ -199,8 +213,9 @@ class Checker {
           check_list_length(n, e, k);
           if (n > static_cast<long long>(w.size() - t)) fail(e.name + " " + std::to_string(k) + ": too few values");
           for (long long i = 0; i < n; ++i) {
-            const auto index = static_cast<long long>(number(p.type));
-            if (pi == index_property_ && ei == 1) check_index(index, e, k);
+            const double value = number(p.type);
+            // The face list's type is an integer one (checked in the header), so the cast is exact.
+            if (pi == index_property_ && ei == 1) check_index(static_cast<long long>(value), e, k);
           }
         }
         if (t != w.size()) fail(e.name + " " + std::to_string(k) + ": too many values");

@@ -128,6 +128,10 @@ TEST(LoadMesh, MalformedPlyLayoutsAreInputErrors) {
       {"too few values", header + faces + "0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
       // assimp would end the body at the NUL and leak (found by tests/fuzz/).
       {"a NUL byte in the ascii body", header + faces + "0 0" + std::string(1, '\0') + "x 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      // strtoll clamps a count past long long's range, and the cast back was undefined (found by tests/fuzz/).
+      {"99999999999999999999 is out of the range of its integer type", header + faces + vertices + "99999999999999999999 0 1 2\n"},
+      {"256 is out of the range of its integer type", header + faces + vertices + "256 0 1 2\n"},
+      {"-1 is out of the range of its integer type", header + faces + vertices + "-1 0 1 2\n"},
       {"face needs exactly one vertex_indices list", header + "element face 1\nproperty uchar flags\nend_header\n" + vertices + "1\n"},
       {"the file ends inside it", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
                                   "property float y\nproperty float z\nend_header\n" + std::string(20, '\0')},
