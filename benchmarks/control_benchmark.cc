@@ -44,7 +44,9 @@ namespace {
 // One step of the robust follower on a frame worked out by ray casting: two
 // walls of crop 0.5 m high at y = +-0.5 m in front of the D435-like camera
 // (224 x 224, 69.4 x 42.5 degrees, 0.55 m up, 15 degrees down), ground
-// elsewhere; about a third of the pixels are crop with a reading.
+// elsewhere; about a third of the pixels are crop with a reading. The
+// robot moves 0.033 m a step (0.5 m/s at 15 Hz), so that remembered edges
+// pile up as in a run; the argument is edge_memory_m in cm (0: none).
 void BM_RobustStep(benchmark::State& state) {
   using namespace lavender;
   const int w = 224, h = 224;
@@ -75,6 +77,8 @@ void BM_RobustStep(benchmark::State& state) {
   }
   control::ControllerParams params;
   params.mode = "robust";
+  params.robust.edge_memory_m = state.range(0) / 100.0;
+  params.robust.memory_min_half_width_m = 0;  // the walls' corridor is narrower than the default's threshold
   control::RobustRowController follower(params, camera);
   double x = 0;
   for (auto _ : state) {
@@ -83,6 +87,6 @@ void BM_RobustStep(benchmark::State& state) {
   }
   state.counters["crop_share"] = cv::countNonZero(mask) / double(w * h);
 }
-BENCHMARK(BM_RobustStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RobustStep)->ArgName("edge_memory_cm")->Arg(0)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

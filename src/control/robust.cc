@@ -15,6 +15,10 @@ namespace {
 // more than the ~50 edge bins need, at a quarter of the cost.
 constexpr int kPixelStride = 2;
 
+// Each side remembers at most this many edges: about 200 frames' worth,
+// twice what 1 m behind the base to the band's end holds at 0.5 m/s.
+constexpr std::size_t kMaxRememberedEdges = 6000;
+
 // Lines are held by their offset this far ahead of the base, in the middle
 // of the stretch the camera sees, where a fit's offset is surest.
 constexpr double kReferenceM = 1.5;
@@ -90,8 +94,9 @@ std::optional<Fit> fit_line(const std::vector<EdgeSample>& samples, const std::v
 }
 
 // A side's line: a first fit, then again without the samples farther than
-// trim_m from it.
-std::optional<Fit> fit_side(const std::vector<EdgeSample>& samples, const RobustParams& p) {
+// trim_m from it. `kept` (if given) receives the samples of the second fit.
+std::optional<Fit> fit_side(const std::vector<EdgeSample>& samples, const RobustParams& p,
+                            std::vector<EdgeSample>* kept = nullptr) {
   std::vector<bool> keep(samples.size(), true);
   const auto first = fit_line(samples, keep, kReferenceM, p);
   if (!first) return std::nullopt;
@@ -99,7 +104,60 @@ std::optional<Fit> fit_side(const std::vector<EdgeSample>& samples, const Robust
     const double predicted = first->y_at_reference + first->slope * (samples[k].x - kReferenceM);
     keep[k] = std::abs(samples[k].y - predicted) <= p.trim_m;
   }
-  return fit_line(samples, keep, kReferenceM, p);
+  const auto fit = fit_line(samples, keep, kReferenceM, p);
+  if (fit && kept) {
+    kept->clear();
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      if (keep[k]) kept->push_back(samples[k]);
+    }
+  }
+  return fit;
+}
+
+// A side's line over a long stretch (this frame's edges and the remembered
+// ones, from behind the base to the band's end): its edges' points kept by
+// the straight fit get a parabola y = a + b (x - x0) + c (x - x0)^2 by least
+// squares, and the line is its tangent at the reference. A straight line
+// through a curved row's 4 m is off its tangent by up to the sagitta (0.05 m
+// at a 40 m radius); the parabola's tangent is not.
+std::optional<Fit> fit_long_side(const std::vector<EdgeSample>& binned, const RobustParams& p) {
+  std::vector<EdgeSample> kept;
+  const auto line = fit_side(binned, p, &kept);
+  if (!line || static_cast<int>(kept.size()) < std::max(4, p.min_bins)) return line;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (const EdgeSample& e : kept) {
+    const double u = e.x - kReferenceM;
+    const Eigen::Vector3d row(1, u, u * u);
+    A += row * row.transpose();
+    rhs += row * e.y;
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+  if (ldlt.info() != Eigen::Success || !(std::abs(ldlt.vectorD().minCoeff()) > 1e-9)) return line;
+  const Eigen::Vector3d abc = ldlt.solve(rhs);
+  if (!abc.allFinite()) return line;
+  return Fit{abc[0], abc[1]};
+}
+
+// One point per distance bin from many edges of one side (this frame's and
+// the remembered ones, which see the same plants again): the median of each
+// bin's offsets and distances, so that a bin seen in many frames counts once.
+std::vector<EdgeSample> bin_medians(const std::vector<EdgeSample>& edges, double from_m, const RobustParams& p) {
+  std::vector<std::vector<double>> ys, xs;
+  for (const EdgeSample& e : edges) {
+    const auto bin = static_cast<std::size_t>(std::max(0.0, std::floor((e.x - from_m) / p.bin_m)));
+    if (bin >= ys.size()) {
+      ys.resize(bin + 1);
+      xs.resize(bin + 1);
+    }
+    ys[bin].push_back(e.y);
+    xs[bin].push_back(e.x);
+  }
+  std::vector<EdgeSample> out;
+  for (std::size_t b = 0; b < ys.size(); ++b) {
+    if (!ys[b].empty()) out.push_back({median(xs[b]), median(ys[b])});
+  }
+  return out;
 }
 
 double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
@@ -146,7 +204,8 @@ std::vector<Eigen::Vector2d> crop_points(const cv::Mat& mask, const cv::Mat& dep
 // `line`, out to `reach` from it, and a line through each side's edges
 // (nullopt for a side without enough of them).
 std::array<std::optional<Fit>, 2> fit_sides(const std::vector<Eigen::Vector2d>& points, double range_m,
-                                            const CentreLine& line, double reach, const RobustParams& p) {
+                                            const CentreLine& line, double reach, const RobustParams& p,
+                                            std::array<std::vector<EdgeSample>, 2>& kept) {
   const int bins = std::max(1, static_cast<int>(std::ceil(range_m / p.bin_m)));
   std::array<std::vector<BinEdge>, 2> edge{std::vector<BinEdge>(bins), std::vector<BinEdge>(bins)};
   for (const Eigen::Vector2d& q : points) {
@@ -162,7 +221,7 @@ std::array<std::optional<Fit>, 2> fit_sides(const std::vector<Eigen::Vector2d>& 
     for (BinEdge& bin : edge[s]) {
       if (const auto e = bin.edge(p.edge_quantile, p.edge_min_points)) found.push_back(*e);
     }
-    side[s] = fit_side(found, p);
+    side[s] = fit_side(found, p, &kept[s]);
   }
   return side;
 }
@@ -214,6 +273,10 @@ std::optional<Corridor> find_corridor(const std::vector<Eigen::Vector2d>& points
 
 }  // namespace
 
+void RobustRowController::forget_edges() {
+  for (auto& side : memory_) side.clear();
+}
+
 RobustRowController::RobustRowController(const ControllerParams& params, const CameraGeometry& camera)
     : params_(params), camera_(camera) {
   if (!(camera.fx > 0) || !(camera.fy > 0)) {
@@ -250,8 +313,10 @@ void RobustRowController::move_by(const geometry::Pose2& odometry) {
   // steers the robot into more turning. While the rows are in view the fit
   // gives the direction; the wheels' turn is used only to carry the line
   // through frames without them.
-  const double dyaw = seen_last_frame_ ? 0.0 : geometry::wrap_angle(odometry.yaw - from.yaw);
-  odometry_ = odometry;
+  const double wheels_turn = geometry::wrap_angle(odometry.yaw - from.yaw);
+  const double dyaw = seen_last_frame_ ? 0.0 : wheels_turn;
+  const double turn = params_.robust.odometry_turn_share * wheels_turn;
+  odometry_ = odometry;  // `from` refers to it: last use above
   unseen_m_ += std::hypot(dx, dy);
 
   // Two points of the line, moved into the new base frame, give the new line.
@@ -261,6 +326,19 @@ void RobustRowController::move_by(const geometry::Pose2& odometry) {
     const double px = x - dx, py = y - dy;
     return std::array<double, 2>{c * px + s * py, -s * px + c * py};
   };
+  // Remembered edges move with the field, turned by the share of the
+  // wheels' turn the robot makes; those now farther behind than
+  // edge_memory_m are forgotten.
+  const double cm = std::cos(turn), sm = std::sin(turn);
+  for (auto& side : memory_) {
+    std::vector<RememberedEdge> kept;
+    for (const RememberedEdge& e : side) {
+      const double px = e.x - dx, py = e.y - dy;
+      const RememberedEdge moved{cm * px + sm * py, -sm * px + cm * py};
+      if (moved.x >= -params_.robust.edge_memory_m) kept.push_back(moved);
+    }
+    side = std::move(kept);
+  }
   const auto a = to_new(L, line_.y_at_reference_m);
   const auto b = to_new(L + 1.0, line_.y_at_reference_m + line_.slope);
   if (std::abs(b[0] - a[0]) < 1e-9) return;  // a quarter turn between frames: keep the line
@@ -276,7 +354,7 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   const RobustParams& p = params_.robust;
   if (odometry) move_by(*odometry);
 
-  // 1-2. Each side's edge line, relative to the centre line carried over
+  // 1-3. Each side's edge line, relative to the centre line carried over
   // from the last frame; until the width is known, relative to the corridor
   // found around the robot (start-up).
   const bool tracking = width_known_;
@@ -284,31 +362,33 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   const std::vector<Eigen::Vector2d> points = crop_points(mask, depth_m, camera_, range, p);
   const double reach = tracking ? half_width_m_ + p.side_margin_m : p.max_half_width_m;
   std::array<std::optional<Fit>, 2> side;
+  std::array<std::vector<EdgeSample>, 2> edges;  // each side's edges of its fit, this frame
   if (!tracking) {
     // The corridor found stands only if a side fits along it.
     if (const auto corridor = find_corridor(points, p)) {
-      side = fit_sides(points, range, corridor->line, reach, p);
+      side = fit_sides(points, range, corridor->line, reach, p, edges);
       if (side[kLeft] || side[kRight]) {
         line_ = corridor->line;
         half_width_m_ = corridor->half_width_m;  // reported until both sides give it
       }
     }
   }
-  if (!side[kLeft] && !side[kRight]) side = fit_sides(points, range, line_, reach, p);
+  if (!side[kLeft] && !side[kRight]) side = fit_sides(points, range, line_, reach, p, edges);
 
   // A side far from where the last line put it (a fit to the wrong plants,
   // a row seen through a hole) is no measurement.
-  if (width_known_) {
-    const double predicted[2] = {line_.y_at_reference_m + half_width_m_, line_.y_at_reference_m - half_width_m_};
-    for (int s : {kLeft, kRight}) {
-      if (!side[s]) continue;
-      // Outward only: an edge nearer the centre is plants or a weed nearer.
-      const double outward = s == kLeft ? side[s]->y_at_reference - predicted[s] : predicted[s] - side[s]->y_at_reference;
-      if (outward > p.gate_m || std::abs(side[s]->slope - line_.slope) > p.gate_slope) side[s].reset();
-    }
+  auto within_gate = [&](int s, const Fit& fit) {
+    if (!width_known_) return true;
+    const double predicted = line_.y_at_reference_m + (s == kLeft ? half_width_m_ : -half_width_m_);
+    // Outward only: an edge nearer the centre is plants or a weed nearer.
+    const double outward = s == kLeft ? fit.y_at_reference - predicted : predicted - fit.y_at_reference;
+    return outward <= p.gate_m && std::abs(fit.slope - line_.slope) <= p.gate_slope;
+  };
+  for (int s : {kLeft, kRight}) {
+    if (side[s] && !within_gate(s, *side[s])) side[s].reset();
   }
 
-  // 3. Both sides: the centre between them, unless they disagree in
+  // 4. Both sides: the centre between them, unless they disagree in
   // direction (one is a fit to the wrong plants: the one turned most from the
   // last line is dropped) or they are suddenly wider apart (a hole on one
   // side, the next row seen through it: the side that moved most is
@@ -331,6 +411,39 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
       half_width_m_ += p.width_smoothing * (width - half_width_m_);
     }
   }
+  // 5. On wide corridors the sides fitted this frame are fitted again
+  // together with the edges remembered from earlier frames: the plants
+  // passed, now beside the base and out of view, and other views of those
+  // ahead. A side not fitted this frame (a hole, the row's end leaving the
+  // view) is fitted from its remembered edges alone while they span enough.
+  if (!odometry) forget_edges();  // no motion measured: remembered edges could be anywhere
+  const std::array<bool, 2> fitted_now{side[kLeft].has_value(), side[kRight].has_value()};
+  // Narrow corridors are seen from near the base, and there the network's
+  // masks made the remembered edges cost more than they gave.
+  const bool use_memory = width_known_ && half_width_m_ >= p.memory_min_half_width_m;
+  for (int s : {kLeft, kRight}) {
+    if (!use_memory || memory_[s].empty()) continue;
+    std::vector<EdgeSample> all;
+    for (const RememberedEdge& e : memory_[s]) all.push_back({e.x, e.y});
+    if (side[s]) {
+      all.insert(all.end(), edges[s].begin(), edges[s].end());
+      if (const auto refined = fit_long_side(bin_medians(all, -p.edge_memory_m, p), p)) side[s] = refined;
+    } else {
+      const auto remembered = fit_long_side(bin_medians(all, -p.edge_memory_m, p), p);
+      if (remembered && within_gate(s, *remembered)) side[s] = remembered;
+    }
+  }
+  if (odometry && p.edge_memory_m > 0) {
+    for (int s : {kLeft, kRight}) {
+      if (!fitted_now[s]) continue;
+      for (const EdgeSample& e : edges[s]) memory_[s].push_back({e.x, e.y});
+      // A robot standing still forgets nothing by distance: the oldest go.
+      if (memory_[s].size() > kMaxRememberedEdges) {
+        memory_[s].erase(memory_[s].begin(), memory_[s].end() - static_cast<std::ptrdiff_t>(kMaxRememberedEdges));
+      }
+    }
+  }
+
   std::optional<CentreLine> measured;
   if (side[kLeft] && side[kRight]) {
     measured = {0.5 * (side[kLeft]->y_at_reference + side[kRight]->y_at_reference),
@@ -352,8 +465,10 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
     const double slope = tracking ? line_.slope + p.heading_smoothing * (measured->slope - line_.slope) : measured->slope;
     line_ = {measured->y_at_reference_m, slope};
   }
-  const bool seen = measured.has_value();
-  seen_last_frame_ = seen;
+  // The row counts as seen only where this frame fitted a side: remembered
+  // edges carry the line, not the row's end.
+  const bool seen = fitted_now[kLeft] || fitted_now[kRight];
+  seen_last_frame_ = measured.has_value();
   if (seen) {
     seen_once_ = true;
     unseen_m_ = 0;
@@ -364,19 +479,20 @@ Decision RobustRowController::step(const cv::Mat& mask, const cv::Mat& depth_m,
   out.row = RowEstimate{.lateral_m = line_.y_at_reference_m - line_.slope * kReferenceM,
                         .heading_rad = std::atan(line_.slope),
                         .half_width_m = half_width_m_,
-                        .left_seen = side[kLeft].has_value(),
-                        .right_seen = side[kRight].has_value(),
+                        .left_seen = fitted_now[kLeft],
+                        .right_seen = fitted_now[kRight],
                         .unseen_m = unseen_m_};
 
-  // 4. End of row only when the rows have stayed out of sight over
+  // 6. End of row only when the rows have stayed out of sight over
   // end_confirm_m of travel; until then, on along the remembered line.
   out.end_of_row = !seen && unseen_m_ >= p.end_confirm_m;
   if (out.end_of_row) {
+    forget_edges();
     omega_ = 0;
     return out;
   }
 
-  // 5. Pure pursuit to the centre line's point lookahead_m ahead: the arc
+  // 7. Pure pursuit to the centre line's point lookahead_m ahead: the arc
   // through it tangent to the robot's heading has curvature 2 y / (L^2 + y^2),
   // the yaw rate that follows it at v_max; slower when heading off the rows.
   const double L = p.lookahead_m, y = line_.y_at_reference_m + line_.slope * (L - kReferenceM);

@@ -35,6 +35,9 @@ struct Rows {
   double half_gap_m = kHalfGap;  // the rows' plant centres at +-half_gap_m
   std::vector<int> missing_left;  // plant indices
   std::vector<Eigen::Vector2d> weeds;
+  // Plants' half-widths across the row, plant k of a side taking entry
+  // (3 k + 2 side) mod size: irregular rows. Empty: every plant kBoxHalf.
+  std::vector<double> plant_half_widths;
 };
 
 struct Scene {
@@ -47,13 +50,21 @@ Scene make_scene(const Rows& rows) {
   const int plant = add_model(s.field, s.meshes, field::InstanceKind::kLavender,
                               {box_mesh(kBoxHalf, kBoxHalf, 0.5), box_mesh(kBoxHalf, kBoxHalf, 0.5),
                                box_mesh(kBoxHalf, kBoxHalf, 0.5)});
+  std::vector<int> sized;  // a model per entry of plant_half_widths
+  for (const double half : rows.plant_half_widths) {
+    sized.push_back(add_model(s.field, s.meshes, field::InstanceKind::kLavender,
+                              {box_mesh(kBoxHalf, half, 0.5), box_mesh(kBoxHalf, half, 0.5), box_mesh(kBoxHalf, half, 0.5)}));
+  }
+  auto model_of = [&](int k, int side) {
+    return sized.empty() ? plant : sized[static_cast<std::size_t>(3 * k + 2 * side) % sized.size()];
+  };
   const int weed = add_model(s.field, s.meshes, field::InstanceKind::kWeed,
                              {box_mesh(0.1, 0.1, 0.4), box_mesh(0.1, 0.1, 0.4), box_mesh(0.1, 0.1, 0.4)});
   for (int k = 0; k * kSpacing <= rows.row_end_m + 1e-9; ++k) {
     const bool missing = std::find(rows.missing_left.begin(), rows.missing_left.end(), k) != rows.missing_left.end();
     const double x = k * kSpacing;
-    if (!missing) s.field.plants.push_back(instance(field::InstanceKind::kLavender, plant, {x, rows.half_gap_m, 0}));
-    s.field.plants.push_back(instance(field::InstanceKind::kLavender, plant, {x, -rows.half_gap_m, 0}));
+    if (!missing) s.field.plants.push_back(instance(field::InstanceKind::kLavender, model_of(k, 0), {x, rows.half_gap_m, 0}));
+    s.field.plants.push_back(instance(field::InstanceKind::kLavender, model_of(k, 1), {x, -rows.half_gap_m, 0}));
   }
   for (const auto& w : rows.weeds) s.field.weeds.push_back(instance(field::InstanceKind::kWeed, weed, {w.x(), w.y(), 0}));
   return s;
@@ -162,6 +173,51 @@ TEST(RobustFollower, TwoPlantHoleOnOneSideIsNeitherTheEndNorAPull) {
     EXPECT_LT(std::abs(d.command.omega), 0.1) << "at x = " << x;
   }
   EXPECT_LT(worst, 0.03);
+}
+
+// One view of irregular plants puts the edge line where those few plants
+// reach; the same plants seen again from farther on, and those passed,
+// average it out. A wide corridor (plant centres at +-0.9 m, seen from
+// about 1.5 m ahead) of boxes 0.16-0.4 m wide, the robot driven 0.08 m
+// left of the centre (whose free gap, averaged over the plants, is centred).
+TEST(RobustFollower, RememberedEdgesSteadyTheLineAlongIrregularPlants) {
+  Rows rows;
+  rows.half_gap_m = 0.9;
+  rows.plant_half_widths = {0.08, 0.2, 0.12, 0.17, 0.1};
+  auto lateral_error_rms = [&](double memory_m) {
+    ControllerParams p;
+    p.robust.edge_memory_m = memory_m;
+    p.robust.odometry_turn_share = 1;  // the odometry here is the true pose
+    Drive drive(rows, p);
+    double sum = 0;
+    int n = 0;
+    for (double x = 0.5; x <= 8.0; x += 0.05) {
+      const Decision d = drive.at(x, 0.08);
+      if (x < 2.5 || !d.row) continue;  // past the start, once remembered edges reach beside the base
+      sum += std::pow(d.row->lateral_m + 0.08, 2);
+      ++n;
+    }
+    return std::sqrt(sum / n);
+  };
+  const double without = lateral_error_rms(0), with = lateral_error_rms(RobustParams{}.edge_memory_m);
+  EXPECT_LT(with, 0.7 * without) << "with memory " << with << " m, without " << without << " m";
+}
+
+// A narrow corridor (inner edges 0.3 m from the centre, below
+// memory_min_half_width_m) is followed from this frame's edges alone.
+TEST(RobustFollower, NarrowCorridorsAreFollowedWithoutRememberedEdges) {
+  Rows rows;
+  rows.plant_half_widths = {0.08, 0.2, 0.12, 0.17, 0.1};
+  ControllerParams none;
+  none.robust.edge_memory_m = 0;
+  Drive remembering(rows), forgetting(rows, none);
+  for (double x = 0.5; x <= 5.0; x += 0.05) {
+    const Decision a = remembering.at(x, 0.05), b = forgetting.at(x, 0.05);
+    ASSERT_TRUE(a.row && b.row);
+    ASSERT_LT(a.row->half_width_m, RobustParams{}.memory_min_half_width_m);
+    ASSERT_EQ(a.row->lateral_m, b.row->lateral_m) << "at x = " << x;
+    ASSERT_EQ(a.command.omega, b.command.omega) << "at x = " << x;
+  }
 }
 
 TEST(RobustFollower, LastPlantBesideTheRobotIsNotTheEndYet) {

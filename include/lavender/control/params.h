@@ -81,7 +81,9 @@ struct RobustParams {
   double end_confirm_m = 1.5;
   // Multiplies the pure-pursuit yaw rate: the skid-steer achieves about half
   // a commanded turn, and a start 0.1 m off the centre should be corrected
-  // within about 2 m of row, not 5 (the start's share of the RMSE).
+  // within about 2 m of row, not 5 (the start's share of the RMSE). 8
+  // corrects faster still, but swings a robot started 0.25 m off towards
+  // the nearer row into it (robust_starts, sweep seed 9191: 3 starts).
   double turn_gain = 4.0;
   // Largest change of the yaw-rate command from one frame to the next.
   double omega_step_radps = 0.4;
@@ -90,6 +92,20 @@ struct RobustParams {
   // heading) while keeping the yaw rate of v_max: a tighter arc, as a start
   // heading towards the nearer row needs.
   double slow_heading_deg = 6;
+  // On wide corridors a side fitted in a frame is fitted again together
+  // with its edges of earlier frames, moved with the odometry, until they
+  // lie this far behind the base (0: this frame's edges only): the plants
+  // passed and other views of those ahead steady the line where one view
+  // sees a few plants far ahead.
+  double edge_memory_m = 1.0;
+  // ...while the tracked half-width is at least this: wider corridors,
+  // whose inner edges enter the view 1.2 m ahead or farther.
+  double memory_min_half_width_m = 0.55;
+  // The share of the wheel odometry's turn that the robot really turns,
+  // with which remembered edges are moved: a skid-steer's wheels overstate
+  // its turns (this simulator's Husky, wheel_separation_multiplier 1:
+  // about half).
+  double odometry_turn_share = 0.5;
 
   template <class V>
   void visit(V& v) {
@@ -115,6 +131,9 @@ struct RobustParams {
     v("turn_gain", turn_gain, config::positive());
     v("omega_step_radps", omega_step_radps, config::positive());
     v("slow_heading_deg", slow_heading_deg, config::in_open_range(0, 90));
+    v("edge_memory_m", edge_memory_m, config::non_negative());
+    v("memory_min_half_width_m", memory_min_half_width_m, config::non_negative());
+    v("odometry_turn_share", odometry_turn_share, config::in_range(0, 2));
   }
 };
 

@@ -3,7 +3,7 @@
 // the mask and the depth image it places the crop in the robot's frame
 // (through the camera's calibration: intrinsics and mount), finds the inner
 // edge of each row in bins of distance ahead, fits a line to each side and
-// follows the corridor's centre line by pure pursuit. Three rules make it
+// follows the corridor's centre line by pure pursuit. These rules make it
 // robust where the paper's controller fails:
 //   - end of row confirmed: the row ends only once neither side has been seen
 //     for end_confirm_m of travel (wheel odometry), so a wide gap, a missing
@@ -18,11 +18,18 @@
 //     gap around the robot over directions within start_max_heading_deg
 //     (so a start heading towards a row is corrected), the half-width is
 //     learned only from frames that see both sides, and the near band
-//     reaches far enough ahead to see both sides of wide rows.
+//     reaches far enough ahead to see both sides of wide rows;
+//   - remembered edges (wide corridors): each side is fitted to its edges
+//     of this frame and of earlier ones (moved with the odometry), so that
+//     a few irregular plants far ahead do not place the line, the plants
+//     passed keep placing it beside the base, and a side out of view still
+//     has a line.
 // One object per run; step() once per camera frame.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -44,6 +51,12 @@ struct CameraGeometry {
 
 // A straight line y = y_at_reference + slope * (x - 1.5 m) in the base
 // frame (x forward, y left).
+// An edge of a row's crop seen in an earlier frame, moved with the odometry.
+struct RememberedEdge {
+  double x = 0;
+  double y = 0;
+};
+
 struct CentreLine {
   double y_at_reference_m = 0;
   double slope = 0;
@@ -63,6 +76,7 @@ class RobustRowController {
 
  private:
   void move_by(const geometry::Pose2& odometry);
+  void forget_edges();
   double band_range_m() const;
 
   ControllerParams params_;
@@ -75,6 +89,8 @@ class RobustRowController {
   bool seen_last_frame_ = false;           // a side was fitted on the last frame
   double omega_ = 0;                       // the last command's yaw rate (rate limit)
   std::optional<geometry::Pose2> odometry_;  // at the last frame
+  // Each side's edges from earlier frames, in the base frame now (x ahead, y left).
+  std::array<std::vector<RememberedEdge>, 2> memory_;
 };
 
 }  // namespace lavender::control
